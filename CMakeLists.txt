@@ -1,0 +1,33 @@
+# tumble: DEM simulator for granular mixing in tumbling blenders.
+cmake_minimum_required(VERSION 3.18)
+project(tumble VERSION 0.1.0 LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TUMBLE_ENABLE_TESTS "Build the test suite" ON)
+option(TUMBLE_ENABLE_BENCHMARKS "Build the benchmarks" ON)
+option(TUMBLE_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(TumbleDependencies)   # every find_package, with a clear error per miss
+include(TumbleBackends)       # generates the backend type list from Kokkos_DEVICES
+include(TumbleHostOnly)       # tumble_host_only(): host sources bypass nvcc
+
+if(TUMBLE_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+add_subdirectory(src)
+if(TUMBLE_ENABLE_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TUMBLE_ENABLE_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

@@ -1,0 +1,28 @@
+# Two libraries, following the data flow:
+#  tumble_host   host-only stages (case files, geometry construction, mixing
+#                analysis, file output). Never includes Kokkos, so a CUDA
+#                build compiles it with the plain host compiler.
+#  tumble_engine the Kokkos stages (particles, contact laws, contact search,
+#                walls, integration) and the commands that drive them,
+#                instantiated for every enabled backend.
+add_library(tumble_host STATIC)
+target_include_directories(tumble_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(tumble_host PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus
+                      PNG::PNG OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
+target_include_directories(tumble_host PUBLIC ${HDF5_C_INCLUDE_DIRS})
+target_compile_definitions(tumble_host PUBLIC ${HDF5_C_DEFINITIONS}
+  TUMBLE_VERSION="${PROJECT_VERSION}"
+  TUMBLE_GNUPLOT="${TUMBLE_GNUPLOT}")
+target_compile_options(tumble_host PRIVATE -Wall -Wextra)
+
+add_library(tumble_engine STATIC)
+target_include_directories(tumble_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${TUMBLE_GENERATED_DIR})
+target_link_libraries(tumble_engine PUBLIC tumble_host Kokkos::kokkos CLI11::CLI11)
+
+foreach(stage core config particles laws contacts walls geometry integration analysis io app)
+  add_subdirectory(${stage})
+endforeach()
+
+add_executable(tumble app/main.cpp)
+target_link_libraries(tumble PRIVATE tumble_engine)
+set_target_properties(tumble PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

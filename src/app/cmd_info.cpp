@@ -1,0 +1,49 @@
+// app/cmd_info: `tumble info` prints what this build can do, so a user can
+// check a GPU workstation before starting a study.
+#include <Kokkos_Core.hpp>
+#include <iostream>
+#include <sstream>
+#include <thread>
+
+#include "app/commands.hpp"
+#include "core/backend.hpp"
+
+namespace tumble::app {
+namespace {
+struct NoOp {
+  template <class Space>
+  int operator()() const { return 0; }
+};
+}  // namespace
+
+KokkosSession::KokkosSession(const CommonOptions& options) {
+  // Validates the name before any device is touched.
+  bool known = false;
+  for (auto name : enabled_backend_names) known = known || options.backend == name;
+  if (!known) with_backend(options.backend, NoOp{});
+  Kokkos::InitArguments args;
+  if (options.threads > 0) args.num_threads = options.threads;
+  Kokkos::initialize(args);
+}
+
+KokkosSession::~KokkosSession() { Kokkos::finalize(); }
+
+int run_info(const CommonOptions& common) {
+  std::cout << "tumble " << TUMBLE_VERSION << "\n";
+  std::cout << "Kokkos " << KOKKOS_VERSION / 10000 << "." << (KOKKOS_VERSION / 100) % 100 << "."
+            << KOKKOS_VERSION % 100 << "\n";
+  std::cout << "enabled backends:";
+  for (auto name : enabled_backend_names) std::cout << " " << name;
+  std::cout << "\nselected backend: " << common.backend << "\n";
+  std::cout << "host hardware threads: " << std::thread::hardware_concurrency() << "\n";
+#ifdef KOKKOS_ENABLE_OPENMP
+  std::cout << "OpenMP backend threads: " << Kokkos::OpenMP::concurrency() << "\n";
+#endif
+  std::cout << "precision: double\n";
+  std::ostringstream config;
+  Kokkos::print_configuration(config, true);
+  std::cout << "--- Kokkos configuration ---\n" << config.str();
+  return 0;
+}
+
+}  // namespace tumble::app

@@ -1,0 +1,24 @@
+// app/dispatch: wires the subcommand files into the CLI11 app.
+#include <vector>
+
+#include "app/commands.hpp"
+
+namespace tumble::app {
+namespace {
+std::vector<Command>& registry() {
+  static std::vector<Command> commands;
+  return commands;
+}
+}  // namespace
+
+void register_commands(CLI::App& app, CommonOptions&) {
+  (void)app;
+}
+
+int dispatch(CLI::App&, const CommonOptions& common) {
+  for (auto& c : registry())
+    if (c.cli->parsed()) return c.run(common);
+  return 2;
+}
+
+}  // namespace tumble::app

@@ -1,0 +1,43 @@
+// app/main: the `tumble` command line. Parses arguments with CLI11 and hands
+// each subcommand to its own file in app/. Errors meant for the user arrive
+// as tumble::InputError / RunAborted and end the program with a message and
+// a non-zero exit code.
+#include <CLI/CLI.hpp>
+#include <Kokkos_Core.hpp>
+#include <iostream>
+
+#include "app/commands.hpp"
+#include "core/backend.hpp"
+#include "core/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"tumble: DEM simulation of granular mixing in tumbling blenders"};
+  app.require_subcommand(1);
+  tumble::app::CommonOptions common;
+  common.backend = tumble::default_backend();
+  app.add_option("--backend", common.backend, "Kokkos backend: cuda, openmp or serial (must be enabled in this build)");
+  app.add_option("--threads", common.threads, "host threads for the OpenMP backend (default: all cores)")->check(CLI::PositiveNumber);
+
+  auto* info = app.add_subcommand("info", "version, Kokkos configuration, backends, devices, threads");
+  tumble::app::register_commands(app, common);
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  }
+  try {
+    tumble::app::KokkosSession session(common);
+    if (info->parsed()) return tumble::app::run_info(common);
+    return tumble::app::dispatch(app, common);
+  } catch (const tumble::InputError& e) {
+    std::cerr << "tumble: error: " << e.what() << "\n";
+    return 2;
+  } catch (const tumble::RunAborted& e) {
+    std::cerr << "tumble: run stopped: " << e.what() << "\n";
+    return 3;
+  } catch (const std::exception& e) {
+    std::cerr << "tumble: internal error: " << e.what() << "\n";
+    return 1;
+  }
+}

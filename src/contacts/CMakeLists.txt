@@ -1,0 +1,1 @@
+# sources of src/contacts are added here

@@ -1,0 +1,1 @@
+# sources of src/geometry are added here

@@ -1,0 +1,1 @@
+# sources of src/integration are added here
