@@ -1,1 +1,16 @@
-# sources of src/analysis are added here
+# analysis: host-only mixing analysis of body-frame particle snapshots
+# (Lacey / RSD indices, mixing-rate fit, time-series and rates files, plots,
+# pattern pictures). Reads nothing of the engine; writes only through io/.
+set(analysis_sources
+  axis_frame.cpp
+  cell_statistics.cpp
+  mixing_indices.cpp
+  mixing_rate.cpp
+  csv.cpp
+  time_series.cpp
+  png_file.cpp
+  pattern_picture.cpp
+  gnuplot_runner.cpp
+  plots.cpp)
+target_sources(tumble_host PRIVATE ${analysis_sources})
+tumble_host_only(${analysis_sources})

@@ -1,1 +1,18 @@
-# sources of src/geometry are added here
+# geometry: host-side solids (exact signed distances), the tote blender and
+# baffle shapes, voxelisation into signed-distance grids, the grid cache and
+# pictures of grids. Host only (Eigen, HDF5, libpng, OpenMP; never Kokkos);
+# grid_sampling.hpp is the one header device code includes.
+set(geometry_sources
+  solid_primitives.cpp
+  convex_polyhedron.cpp
+  solid_csg.cpp
+  tote_blender.cpp
+  baffle.cpp
+  vessel.cpp
+  sdf_grid.cpp
+  canonical_text.cpp
+  grid_cache.cpp
+  zero_surface.cpp
+  slice_png.cpp)
+target_sources(tumble_host PRIVATE ${geometry_sources})
+tumble_host_only(${geometry_sources})

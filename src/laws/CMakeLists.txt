@@ -1,1 +1,1 @@
-# sources of src/laws are added here
+target_sources(tumble_engine PRIVATE restitution.cpp time_step.cpp)

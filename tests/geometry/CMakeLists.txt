@@ -1,1 +1,9 @@
-# test sources of tests/geometry are added here with target_sources(tumble_tests PRIVATE ...)
+# Geometry tests: host only, tagged [geometry].
+set(geometry_test_sources
+  test_solid_primitives.cpp
+  test_vessel_shapes.cpp
+  test_grid_accuracy.cpp
+  test_grid_cache.cpp
+  test_surface_export.cpp)
+target_sources(tumble_tests PRIVATE ${geometry_test_sources})
+tumble_host_only(${geometry_test_sources})

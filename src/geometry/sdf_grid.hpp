@@ -1,0 +1,51 @@
+// geometry/sdf_grid: a solid voxelised into node values of its signed
+// distance and of its gradient, on the host, ready to copy to the device
+// and read there with grid_sampling.hpp.
+#pragma once
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "geometry/bounding_box.hpp"
+#include "geometry/grid_sampling.hpp"
+#include "geometry/solid.hpp"
+
+namespace tumble::geometry {
+
+struct SdfGrid {
+  GridShape shape{};
+  std::vector<double> phi;   // one per node, index as in GridShape
+  std::vector<double> grad;  // three per node, xyz interleaved
+  std::string key;           // cache key (hex) when it came through grid_cache
+};
+
+// Samples s at the nodes of a grid of the given spacing covering `region`
+// grown by `margin` on every side (the node box is centred on it and rounded
+// up to whole cells), then computes the node gradients. OpenMP over k; s
+// must be thread-safe (every Solid is). Throws InputError for spacing <= 0,
+// margin < 0, an inverted region or a grid of more than 2^31 nodes.
+SdfGrid voxelise(const Solid& s, const BoundingBox& region, double spacing, double margin);
+
+// Node gradients of phi: central differences, one-sided at the border. At a
+// node where phi is linear over the stencil (a flat wall) they are exact.
+std::vector<double> node_gradients(const GridShape& shape, const std::vector<double>& phi);
+
+// sample_grid() on this grid with its node gradients.
+GridSample sample(const SdfGrid& g, const Eigen::Vector3d& p);
+
+// Volume of the node box where phi > 0 (free_volume) or phi < 0
+// (solid_volume), from the node values alone: the trapezoidal sum of the
+// smoothed Heaviside H(phi) = (1 + erf(phi / h)) / 2. Second order in h:
+// the erf step is odd about phi = 0, so a flat wall is exact up to the
+// lattice (aliasing) term, of relative size exp(-pi^2) ~ 5e-5 per wall cell
+// layer (Poisson summation of a Gaussian of width h); curvature, edges and
+// corners add c h^2 per unit length of edge (Steiner's formula for the
+// parallel sets). Requires the set it measures to end, or the box edge to
+// cut it straight, at least ~4 h inside the node box.
+double free_volume(const SdfGrid& g);
+double solid_volume(const SdfGrid& g);
+
+// Bytes held by the node arrays (what a device copy of them will need).
+std::size_t memory_bytes(const SdfGrid& g);
+
+}  // namespace tumble::geometry

@@ -1,0 +1,99 @@
+// integration/simulation: one DEM system on one Kokkos execution space: the
+// particle arrays, the contact search with its history, the walls and the
+// time loop. It owns the device data; the app layer drives it (run length,
+// output, checkpoints) and only sees host copies.
+#pragma once
+#include <Kokkos_Core.hpp>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "contacts/cell_grid.hpp"
+#include "contacts/neighbour_list.hpp"
+#include "contacts/pair_forces.hpp"
+#include "integration/model.hpp"
+#include "particles/particle_state.hpp"
+#include "walls/wall_forces.hpp"
+#include "walls/walls.hpp"
+
+namespace tumble {
+
+// Host copy of the particle state, in the simulation's current order.
+struct HostParticles {
+  int n = 0;
+  std::vector<double> x, v, w, force, torque;  // n * 3
+  std::vector<double> radius;
+  std::vector<int> material, species;
+  std::vector<std::int64_t> id;
+};
+
+// Everything needed to continue a run bitwise: particles in their current
+// order (forces included: the next step starts with a half kick), the
+// neighbour list exactly as built, both histories and the counters.
+struct SimulationCheckpoint {
+  HostParticles particles;
+  std::vector<double> rolling, inv_mass, inv_inertia;
+  std::vector<int> list_offsets, list_partners;
+  std::vector<double> list_history, x_at_build, wall_history;
+  double time = 0.0;
+  long step = 0;
+  long list_builds = 0;
+};
+
+struct StepCounters {
+  long steps = 0;
+  long list_builds = 0;
+  long reorders = 0;
+};
+
+template <class Space>
+class Simulation {
+ public:
+  explicit Simulation(const Model& model);
+
+  void run_steps(long count);
+  double time() const { return time_; }
+  long step_count() const { return counters_.steps; }
+  double dt() const { return model_.dt; }
+  const Model& model() const { return model_; }
+  const StepCounters& counters() const { return counters_; }
+  BodyMotion body_motion() const { return motion_at(time_); }
+  int particle_count() const { return p_.n; }
+
+  HostParticles download() const;
+  SimulationCheckpoint checkpoint() const;
+  void restore(const SimulationCheckpoint& c);
+
+  // Forces a neighbour-list rebuild, optionally with re-ordering, now (tests).
+  void rebuild_now(bool reorder);
+  // Overwrites particle velocities (filling: damp a settling bed), in current order.
+  void scale_velocities(double factor);
+  // Sets the species of every particle from a host array indexed by global id.
+  void set_species_by_id(const std::vector<int>& species_of_id);
+
+  double kinetic_energy() const;
+  double max_overlap() const;
+  std::size_t device_bytes() const;
+
+  // Throws RunAborted when a particle left the vessel or the state holds a
+  // NaN/inf; called every model.check_every steps and at output times.
+  void check_health() const;
+
+ private:
+  Model model_;
+  ParticleState<Space> p_;
+  CellGrid<Space> grid_;
+  NeighbourList<Space> list_;
+  PairTable<Space> pairs_;
+  WallSet<Space> walls_;
+  WallContacts<Space> wall_contacts_;
+  StepCounters counters_;
+  double time_ = 0.0;
+  double cell_size_ = 0.0;
+
+  BodyMotion motion_at(double t) const;
+  void rebuild(bool reorder);
+  void compute_forces();
+};
+
+}  // namespace tumble

@@ -1,0 +1,46 @@
+// laws/hertz_mindlin: the complete contact law of the study, composed of the
+// normal, tangential and rolling parts. The contact loops (contacts/, walls/)
+// call contact_response() and never look inside it.
+#pragma once
+#include "core/host_device.hpp"
+#include "core/vec3.hpp"
+#include "laws/normal_force.hpp"
+#include "laws/pair_params.hpp"
+#include "laws/rolling_torque.hpp"
+#include "laws/tangential_force.hpp"
+
+namespace tumble::laws {
+
+struct ContactGeometry {
+  Vec3 normal;      // unit normal from this particle towards the other body
+  double overlap;   // delta_n > 0
+  Vec3 velocity;    // velocity of this particle's contact point minus the other's
+  double r_eff;     // R*
+  double m_eff;     // m*
+  double lever;     // distance from this particle's centre to the contact point
+  double radius;    // this particle's radius (rolling resistance)
+};
+
+struct ContactResponse {
+  Vec3 force;        // on this particle
+  Vec3 torque;       // on this particle, from the tangential force
+  double rolling;    // magnitude of the rolling resistance on this particle
+  double normal;     // clipped total normal force magnitude
+};
+
+TUMBLE_HD ContactResponse contact_response(const PairParams& p, const ContactGeometry& g, double dt,
+                                           Vec3& delta_t) {
+  const double approach = dot(g.velocity, g.normal);
+  const Vec3 v_t = g.velocity - approach * g.normal;
+  const NormalForce fn = hertz_normal(p, g.overlap, approach, g.r_eff, g.m_eff);
+  delta_t = project_history(delta_t, g.normal);
+  const Vec3 f_t = mindlin_tangential(p, fn.elastic, g.overlap, g.m_eff, v_t, dt, delta_t);
+  ContactResponse r;
+  r.force = f_t - fn.total * g.normal;
+  r.torque = cross(g.lever * g.normal, f_t);
+  r.rolling = rolling_resistance(p.mu_r, g.radius, fn.total);
+  r.normal = fn.total;
+  return r;
+}
+
+}  // namespace tumble::laws

@@ -1,0 +1,28 @@
+// laws/restitution: the calibration between the normal damping coefficient
+// c_n and the coefficient of restitution e, by integrating the 1-D contact
+// ODE with exactly the force law of normal_force.hpp (clipping included).
+//
+// With overlap x = X s, time t = T tau, X = (m* v0^2 / K)^(2/5), T = X / v0,
+// K = (4/3) Y* sqrt(R*), the law m* x'' = -max(K x^1.5 + C x^0.25 x', 0),
+// C = c_n sqrt(6 m* Y*) R*^(1/4), becomes
+//     s'' = -max(s^1.5 + sqrt(4.5) c_n s^0.25 s', 0),  s(0) = 0, s'(0) = 1,
+// free of m*, R*, Y* and v0: e depends on c_n alone (SPEC.md section 1).
+#pragma once
+
+namespace tumble::laws {
+
+struct ImpactSolution {
+  double restitution;    // e = -s'(end)
+  double duration;       // contact time in units of T
+  double max_overlap;    // in units of X
+};
+
+// Solves the dimensionless impact for damping coefficient c_n >= 0.
+ImpactSolution dimensionless_impact(double c_n);
+
+double restitution_from_damping(double c_n);
+
+// Inverse by bisection; e must lie in [0.01, 1]. Accurate to ~1e-7 in e.
+double damping_from_restitution(double e);
+
+}  // namespace tumble::laws

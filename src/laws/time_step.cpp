@@ -1,0 +1,40 @@
+#include "laws/time_step.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+namespace tumble::laws {
+
+double rayleigh_time(double radius, double density, double youngs, double poisson) {
+  const double shear = youngs / (2.0 * (1.0 + poisson));
+  return M_PI * radius * std::sqrt(density / shear) / (0.1631 * poisson + 0.8766);
+}
+
+double hertz_contact_time(double r_eff, double m_eff, double y_star, double speed) {
+  return 2.868 * std::pow(m_eff * m_eff / (r_eff * y_star * y_star * speed), 0.2);
+}
+
+TimeStepLimits time_step_limits(double min_radius, double density, double youngs, double poisson,
+                                double characteristic_speed) {
+  TimeStepLimits l{};
+  l.rayleigh = rayleigh_time(min_radius, density, youngs, poisson);
+  const double mass = density * 4.0 / 3.0 * M_PI * min_radius * min_radius * min_radius;
+  const double y_star = 0.5 * youngs / (1.0 - poisson * poisson);
+  l.hertz = hertz_contact_time(0.5 * min_radius, 0.5 * mass, y_star, characteristic_speed);
+  l.recommended = std::min(0.1 * l.rayleigh, l.hertz / 30.0);
+  l.unsafe = std::min(0.3 * l.rayleigh, l.hertz / 8.0);
+  return l;
+}
+
+std::string check_time_step(double dt, const TimeStepLimits& l) {
+  if (dt > 0.0 && dt <= l.unsafe) return {};
+  char text[400];
+  std::snprintf(text, sizeof text,
+                "time step %.4g s is unsafe: it must be > 0 and <= %.4g s (0.3 x Rayleigh time %.4g s, "
+                "1/8 of the Hertz contact time %.4g s); recommended %.4g s",
+                dt, l.unsafe, l.rayleigh, l.hertz, l.recommended);
+  return text;
+}
+
+}  // namespace tumble::laws

@@ -1,0 +1,27 @@
+// laws/time_step: the critical times that bound a stable, accurate DEM step.
+//  Rayleigh time (shear wave crossing a particle; Li, Xu & Thornton 2005):
+//    t_R = pi R sqrt(rho / G) / (0.1631 nu + 0.8766),  G = Y / (2 (1 + nu))
+//  Hertz contact duration at impact speed v (Johnson 1985, eq. 11.24):
+//    t_H = 2.868 (m*^2 / (R* Y*^2 v))^(1/5)
+#pragma once
+#include <string>
+
+namespace tumble::laws {
+
+double rayleigh_time(double radius, double density, double youngs, double poisson);
+double hertz_contact_time(double r_eff, double m_eff, double y_star, double speed);
+
+struct TimeStepLimits {
+  double rayleigh;     // t_R of the smallest particle
+  double hertz;        // t_H of two smallest particles at the characteristic speed
+  double recommended;  // min(0.1 t_R, t_H / 30)
+  double unsafe;       // a step above min(0.3 t_R, t_H / 8) is refused
+};
+
+TimeStepLimits time_step_limits(double min_radius, double density, double youngs, double poisson,
+                                double characteristic_speed);
+
+// Empty when dt is acceptable, else a message giving the limits.
+std::string check_time_step(double dt, const TimeStepLimits& limits);
+
+}  // namespace tumble::laws

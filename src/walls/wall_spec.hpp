@@ -1,0 +1,31 @@
+// walls/wall_spec: the description of one wall and of the body motion, as
+// plain data shared by host set-up and device kernels (no Kokkos).
+#pragma once
+#include "core/vec3.hpp"
+#include "geometry/grid_sampling.hpp"
+
+namespace tumble {
+
+enum class WallKind : int { plane = 0, grid = 1 };
+
+struct WallSpec {
+  WallKind kind = WallKind::plane;
+  int material = 0;         // index into the wall-material table
+  bool rotating = false;    // moves with the blender body
+  bool containment = false; // particles must stay inside: leaving its grid = lost
+  Vec3 point{0, 0, 0};      // plane: a point on it
+  Vec3 normal{0, 0, 1};     // plane: unit normal into the free side
+  geometry::GridShape grid{};  // grid: node layout (body frame)
+  long phi_offset = 0;      // grid: first node in the concatenated phi array
+  long grad_offset = 0;     // grid: first node gradient (3 doubles per node)
+};
+
+// State of the rigid body motion at one instant.
+struct BodyMotion {
+  Mat3 rotation{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};  // body -> lab
+  Vec3 axis{1, 0, 0};                                  // unit, lab frame (fixed)
+  Vec3 centre{0, 0, 0};                                // point on the axis
+  double omega = 0.0;                                  // rad/s
+};
+
+}  // namespace tumble

@@ -1,0 +1,114 @@
+// The grid cache: keys, round trips, and what happens to bad files.
+#include <catch2/catch.hpp>
+#include <filesystem>
+#include <fstream>
+
+#include "geometry/grid_cache.hpp"
+#include "geometry_fixtures.hpp"
+
+using namespace tumble::geometry;
+using namespace tumble::geometry::testing;
+
+namespace {
+
+constexpr double spacing = 4e-3;  // coarse: these tests are about files, not accuracy
+
+SdfGrid build_baffle(const BaffleParams& b, int& calls) {
+  ++calls;
+  return voxelise(*make_baffle(b), baffle_bounds(b), spacing, 2 * spacing);
+}
+
+bool identical(const SdfGrid& a, const SdfGrid& b) {
+  for (int i = 0; i < 3; ++i)
+    if (a.shape.origin[i] != b.shape.origin[i] || a.shape.n[i] != b.shape.n[i]) return false;
+  return a.shape.spacing == b.shape.spacing && a.phi == b.phi && a.grad == b.grad;
+}
+
+void overwrite_middle(const std::string& path) {
+  const auto size = std::filesystem::file_size(path);
+  std::fstream f(path, std::ios::in | std::ios::out | std::ios::binary);
+  f.seekp(static_cast<std::streamoff>(size / 2));
+  const std::string junk(64, '\xab');
+  f.write(junk.data(), static_cast<std::streamsize>(junk.size()));
+}
+
+}  // namespace
+
+TEST_CASE("FNV-1a 64 matches its published test vectors", "[geometry]") {
+  // Fowler/Noll/Vo reference values: "" -> offset basis, "a" -> af63dc4c8601ec8c.
+  CHECK(fnv1a64("") == 14695981039346656037ull);
+  CHECK(fnv1a64("a") == 0xaf63dc4c8601ec8cull);
+}
+
+TEST_CASE("canonical text and key change with every parameter and the spacing", "[geometry]") {
+  const BaffleParams b;
+  const std::string base = canonical_text(ToteParams{}, b);
+  CHECK(base == canonical_text(ToteParams{}, b));  // deterministic
+  CHECK(base.find("baffle.blade_length=0.20000000000000001") != std::string::npos);  // %.17g
+  BaffleParams longer = b;
+  longer.blade_length = 0.2 + 1e-12;
+  ToteParams taller;
+  taller.bin_height = 0.156;
+  const std::string k = grid_key(base, 1e-3);
+  CHECK(k.size() == 16);
+  CHECK(k != grid_key(canonical_text(ToteParams{}, longer), 1e-3));
+  CHECK(k != grid_key(canonical_text(taller, b), 1e-3));
+  CHECK(k != grid_key(canonical_text(ToteParams{}, std::nullopt), 1e-3));
+  CHECK(k != grid_key(base, 1.0000000001e-3));
+}
+
+TEST_CASE("grid cache builds once, then loads identical values", "[geometry]") {
+  const std::string dir = scratch_dir("cache-roundtrip") + "/not-yet-there";
+  const BaffleParams b;
+  int calls = 0;
+  const auto build = [&] { return build_baffle(b, calls); };
+  const CachedGrid first = load_or_build_cached(dir, canonical_text(b), spacing, build);
+  CHECK(first.built);
+  CHECK(std::filesystem::exists(first.path));
+  const CachedGrid second = load_or_build_cached(dir, canonical_text(b), spacing, build);
+  CHECK_FALSE(second.built);
+  CHECK(calls == 1);
+  CHECK(identical(first.grid, second.grid));
+  CHECK(second.grid.key == first.grid.key);
+  CHECK(second.path == first.path);
+
+  BaffleParams other = b;
+  other.blade_length = 0.15;
+  int other_calls = 0;
+  const CachedGrid third =
+      load_or_build_cached(dir, canonical_text(other), spacing, [&] { return build_baffle(other, other_calls); });
+  CHECK(third.built);
+  CHECK(third.path != first.path);
+  CHECK(third.grid.key != first.grid.key);
+}
+
+TEST_CASE("a corrupted, truncated or foreign cache file is rebuilt, never used", "[geometry]") {
+  const std::string dir = scratch_dir("cache-corrupt");
+  const BaffleParams b;
+  const std::string text = canonical_text(b);
+  int calls = 0;
+  const auto build = [&] { return build_baffle(b, calls); };
+  const SdfGrid reference = load_or_build_grid(dir, text, spacing, build);
+  const std::string path = grid_cache_path(dir, text, spacing);
+
+  overwrite_middle(path);  // inside the data: caught by the checksum
+  CachedGrid again = load_or_build_cached(dir, text, spacing, build);
+  CHECK(again.built);
+  CHECK(identical(again.grid, reference));
+  CHECK_FALSE(load_or_build_cached(dir, text, spacing, build).built);  // the rewrite is good
+
+  std::filesystem::resize_file(path, std::filesystem::file_size(path) / 3);
+  again = load_or_build_cached(dir, text, spacing, build);
+  CHECK(again.built);
+  CHECK(identical(again.grid, reference));
+
+  // Same file name, other parameters inside (as after a hash collision).
+  write_grid_file(reference, path, "something else");
+  again = load_or_build_cached(dir, text, spacing, build);
+  CHECK(again.built);
+  CHECK(identical(again.grid, reference));
+
+  { std::ofstream(path, std::ios::trunc) << "not hdf5"; }
+  CHECK(load_or_build_cached(dir, text, spacing, build).built);
+  CHECK(calls == 5);
+}
