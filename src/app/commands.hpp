@@ -30,6 +30,9 @@ struct Command {
 // One function per subcommand file; each adds its CLI11 subcommand.
 Command register_run(CLI::App& app);
 Command register_calibrate(CLI::App& app);
+Command register_geometry(CLI::App& app);
+Command register_sweep(CLI::App& app);
+Command register_analyze(CLI::App& app);
 
 void register_commands(CLI::App& app, CommonOptions& common);
 int dispatch(CLI::App& app, const CommonOptions& common);

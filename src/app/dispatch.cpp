@@ -12,7 +12,11 @@ std::vector<Command>& registry() {
 }  // namespace
 
 void register_commands(CLI::App& app, CommonOptions&) {
-  (void)app;
+  registry().push_back(register_run(app));
+  registry().push_back(register_sweep(app));
+  registry().push_back(register_analyze(app));
+  registry().push_back(register_geometry(app));
+  registry().push_back(register_calibrate(app));
 }
 
 int dispatch(CLI::App&, const CommonOptions& common) {

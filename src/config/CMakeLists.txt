@@ -1,1 +1,16 @@
-# sources of src/config are added here
+# config: case files (TOML via toml++) read into plain host structs and, for
+# explicit cases, into an integration::Model. Host only; every user error is
+# an InputError naming the file, the line and the key.
+set(config_sources
+  case_reader.cpp
+  case_overrides.cpp
+  unknown_keys.cpp
+  case_file.cpp
+  case_materials.cpp
+  case_simulation.cpp
+  case_bodies.cpp
+  case_blender.cpp
+  placement_checks.cpp
+  model_builder.cpp)
+target_sources(tumble_host PRIVATE ${config_sources})
+tumble_host_only(${config_sources})

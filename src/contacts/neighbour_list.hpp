@@ -168,15 +168,7 @@ class NeighbourList {
            x_at_build.extent(0) * 3 * sizeof(double);
   }
 
- private:
-  struct Kept {
-    bool valid = false;
-    Ints offsets;
-    Kokkos::View<std::int64_t*, Space> partner_id;
-    Vectors history;
-    Ints row_of_id;
-  } old_;
-
+  // Public only because CUDA lambdas may not live in private members.
   void transfer_history(const ParticleState<Space>& p, Accumulation mode) {
     const auto hist = history;
     const int n = p.n;
@@ -220,6 +212,15 @@ class NeighbourList {
         });
     old_ = Kept{};
   }
+ private:
+  struct Kept {
+    bool valid = false;
+    Ints offsets;
+    Kokkos::View<std::int64_t*, Space> partner_id;
+    Vectors history;
+    Ints row_of_id;
+  } old_;
+
 };
 
 // Permutes every particle array: new index a holds old particle order(a).

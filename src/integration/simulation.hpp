@@ -11,34 +11,13 @@
 #include "contacts/cell_grid.hpp"
 #include "contacts/neighbour_list.hpp"
 #include "contacts/pair_forces.hpp"
+#include "integration/checkpoint_data.hpp"
 #include "integration/model.hpp"
 #include "particles/particle_state.hpp"
 #include "walls/wall_forces.hpp"
 #include "walls/walls.hpp"
 
 namespace tumble {
-
-// Host copy of the particle state, in the simulation's current order.
-struct HostParticles {
-  int n = 0;
-  std::vector<double> x, v, w, force, torque;  // n * 3
-  std::vector<double> radius;
-  std::vector<int> material, species;
-  std::vector<std::int64_t> id;
-};
-
-// Everything needed to continue a run bitwise: particles in their current
-// order (forces included: the next step starts with a half kick), the
-// neighbour list exactly as built, both histories and the counters.
-struct SimulationCheckpoint {
-  HostParticles particles;
-  std::vector<double> rolling, inv_mass, inv_inertia;
-  std::vector<int> list_offsets, list_partners;
-  std::vector<double> list_history, x_at_build, wall_history;
-  double time = 0.0;
-  long step = 0;
-  long list_builds = 0;
-};
 
 struct StepCounters {
   long steps = 0;
@@ -68,6 +47,8 @@ class Simulation {
   void rebuild_now(bool reorder);
   // Overwrites particle velocities (filling: damp a settling bed), in current order.
   void scale_velocities(double factor);
+  // Starts (or changes) the body rotation; the schedule's start_time is absolute.
+  void set_rotation(const RotationSchedule& r) { model_.rotation = r; }
   // Sets the species of every particle from a host array indexed by global id.
   void set_species_by_id(const std::vector<int>& species_of_id);
 

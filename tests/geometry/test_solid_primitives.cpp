@@ -71,11 +71,14 @@ TEST_CASE("union, intersection, difference and complement combine distances as m
 }
 
 TEST_CASE("the tote cavity is exact across the bin/hopper junction where a union is not", "[geometry]") {
-  // 1 mm above the junction on the centre line the nearest wall is the lid,
-  // bin_height - 0.001 = 0.154 m away (walls: 0.125 m, hopper: further).
+  // 1 mm above the junction on the centre line the nearest wall is a hopper
+  // wall, whose plane has outward normal (H_hop, 0, -(W - a)/2) / slant and
+  // passes through (W/2, 0, 0): distance (H_hop W/2 + 0.001 (W - a)/2) / slant.
   const ToteParams t;
   const V p(0, 0, 0.001);
-  CHECK(make_tote_cavity(t)->distance(p) == Approx(-(t.bin_height - 0.001)));
+  const double run = 0.5 * (t.bin_width - t.outlet_width), slant = std::hypot(t.hopper_height, run);
+  const double nearest = (t.hopper_height * 0.5 * t.bin_width + 0.001 * run) / slant;
+  CHECK(make_tote_cavity(t)->distance(p) == Approx(-nearest));
   const auto naive = make_union(
       make_box(V(0, 0, 0.5 * t.bin_height), V(0.5 * t.bin_width, 0.5 * t.bin_width, 0.5 * t.bin_height)),
       make_square_frustum(-t.hopper_height, 0.5 * t.outlet_width, 0.0, 0.5 * t.bin_width));

@@ -1,5 +1,7 @@
 // Closed-form volumes of the tote and baffle, their voxelised volumes, and
 // the parameter checks.
+#include <omp.h>
+
 #include <catch2/catch.hpp>
 #include <chrono>
 #include <cmath>
@@ -32,19 +34,23 @@ TEST_CASE("tote volume from the 1 mm grid is within 0.5 percent of the closed fo
   CHECK(std::abs(grid - exact) / exact < 0.005);
 }
 
-TEST_CASE("baffle volume from the 1 mm grid matches the closed form within 2 percent", "[geometry]") {
-  // The smoothed Heaviside over-counts a plate's volume by about
-  // (1 + pi/4)/2 * (h^2/2) * E (Steiner's formula for both parallel sets,
-  // E the edge length): for 5 blades of 200 x 50 x 6 mm, E = 5 * 4 * 256 mm
-  // and h = 1 mm that is 2.3e-6 m^3, 0.8 percent of 2.9e-4 m^3. The shaft's
-  // concave junctions with the blades count the other way; 2 percent leaves
-  // room for neither cancelling.
+TEST_CASE("baffle volume from the 1 mm grid matches the closed form within the smoothing bound", "[geometry]") {
+  // The smoothed Heaviside of a convex edge over-counts by the Gaussian mean
+  // of the parallel-set volumes (Steiner's formula): (pi/4 + 1)/2 * s^2 per
+  // unit edge length, s^2 = h^2/2 the variance of the erf kernel's density.
+  // Bound: every blade edge and the two shaft rims counted as convex edges,
+  // E = 4 n (L + w + t) + 4 pi r; the blades' concave junctions with the
+  // shaft count the other way. For the defaults this is 0.8 percent.
   const BaffleParams b;
+  const double h = baffle_grid_1mm().shape.spacing;
+  const double edges = 4.0 * b.n_blades * (b.blade_length + b.blade_width + b.blade_thickness) +
+                       4.0 * M_PI * 0.5 * b.shaft_diameter;
   const double exact = baffle_volume_closed_form(b);
+  const double bound = (M_PI / 4 + 1) / 2 * (h * h / 2) * edges / exact;
   const double grid = solid_volume(baffle_grid_1mm());
   std::printf("[geometry] baffle 1 mm grid: solid volume %.4f cm^3, closed form %.4f cm^3, "
-              "relative error %.2e\n", grid * 1e6, exact * 1e6, (grid - exact) / exact);
-  CHECK(std::abs(grid - exact) / exact < 0.02);
+              "relative error %.2e (bound %.2e)\n", grid * 1e6, exact * 1e6, (grid - exact) / exact, bound);
+  CHECK(std::abs(grid - exact) / exact < bound);
 }
 
 TEST_CASE("baffle closed form adds shaft and blades less the blades' part inside the shaft", "[geometry]") {
@@ -80,9 +86,9 @@ TEST_CASE("whole vessel grid at 1 mm builds in seconds and holds the free volume
   const SdfGrid g = voxelise(*make_vessel(tote, baffle), vessel_bounds(tote), 1e-3, grid_margin_cells * 1e-3);
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   const double exact = vessel_volume_closed_form(tote, baffle), grid = free_volume(g);
-  std::printf("[geometry] vessel (tote + baffle) 1 mm grid: %lld nodes built in %.2f s; free volume "
-              "%.5f L, closed form %.5f L, relative error %.2e\n",
-              grid_node_count(g.shape), seconds, grid * 1e3, exact * 1e3, (grid - exact) / exact);
+  std::printf("[geometry] vessel (tote + baffle) 1 mm grid: %lld nodes built in %.2f s on %d OpenMP "
+              "threads; free volume %.5f L, closed form %.5f L, relative error %.2e\n",
+              grid_node_count(g.shape), seconds, omp_get_max_threads(), grid * 1e3, exact * 1e3, (grid - exact) / exact);
   CHECK(std::abs(grid - exact) / exact < 0.005);
   CHECK(seconds < 60.0);  // "seconds, not minutes"
 }

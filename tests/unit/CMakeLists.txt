@@ -1,1 +1,12 @@
 # test sources of tests/unit are added here with target_sources(tumble_tests PRIVATE ...)
+
+# --- config: case file reader and explicit model builder ([config]) -------
+set(config_test_sources
+  case_file_test.cpp
+  case_errors_test.cpp
+  case_override_test.cpp
+  case_model_test.cpp
+  case_examples_test.cpp)
+target_sources(tumble_tests PRIVATE ${config_test_sources})
+tumble_host_only(${config_test_sources})
+# --- end config --------------------------------------------------------------

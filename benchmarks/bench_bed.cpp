@@ -1,0 +1,111 @@
+// benchmarks/bench_bed: particle-steps per second of a settled bed in a box
+// (plane walls), the engine's figure of merit (SPEC.md section 6), for both
+// force accumulations, plus memory per particle and the split of force time
+// between particle-particle and wall contacts. Prints figures; asserts nothing.
+//
+//   bench_bed [--particles N] [--steps S] [--settle S] [--backend NAME]
+#include <Kokkos_Core.hpp>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+
+#include "core/backend.hpp"
+#include "integration/simulation.hpp"
+#include "laws/restitution.hpp"
+
+using namespace tumble;
+
+namespace {
+
+struct Options {
+  int particles = 100000;
+  long steps = 2000;
+  long settle = 4000;
+  std::string backend = default_backend();
+};
+
+Model box_bed(int count, Accumulation mode) {
+  const double d = 0.004;
+  const laws::Material glass{2500.0, 2.16e6, 0.3};  // the study's softened glass (SPEC.md section 3)
+  Model m;
+  m.accumulation = mode;
+  m.particle_materials = {glass};
+  m.wall_materials = {glass};
+  const double c = laws::damping_from_restitution(0.9);
+  m.particle_particle = {0.3, 0.01, c, c};
+  m.particle_wall = m.particle_particle;
+  m.dt = 2e-5;
+  m.skin = 0.1 * d;
+  // Square box holding about 40 layers.
+  const double pitch = 1.02 * d;
+  const int per_row = std::max(4, static_cast<int>(std::sqrt(count / 40.0)));
+  const double width = per_row * pitch + 0.2 * d;
+  const double h = 0.5 * width;
+  auto plane = [](Vec3 p, Vec3 n) {
+    WallInput w;
+    w.spec.kind = WallKind::plane;
+    w.spec.point = p;
+    w.spec.normal = n;
+    w.name = "plane";
+    return w;
+  };
+  m.walls = {plane({0, 0, 0}, {0, 0, 1}), plane({-h, 0, 0}, {1, 0, 0}), plane({h, 0, 0}, {-1, 0, 0}),
+             plane({0, -h, 0}, {0, 1, 0}), plane({0, h, 0}, {0, -1, 0})};
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> jitter(-0.005 * d, 0.005 * d);
+  for (int i = 0; i < count; ++i) {
+    const int ix = i % per_row, iy = (i / per_row) % per_row, iz = i / (per_row * per_row);
+    ParticleSpec p;
+    p.x = {-h + 0.6 * d + ix * pitch + jitter(rng), -h + 0.6 * d + iy * pitch + jitter(rng), 0.51 * d + iz * pitch};
+    p.radius = 0.5 * d * (1.0 + jitter(rng) / d);
+    m.particles.push_back(p);
+  }
+  return m;
+}
+
+struct Bench {
+  const Options& o;
+  template <class Space>
+  int operator()() const {
+    for (auto mode : {Accumulation::deterministic, Accumulation::atomic}) {
+      Simulation<Space> sim(box_bed(o.particles, mode));
+      sim.run_steps(o.settle);
+      Kokkos::fence();
+      const long builds0 = sim.counters().list_builds;
+      Kokkos::Timer timer;
+      sim.run_steps(o.steps);
+      Kokkos::fence();
+      const double seconds = timer.seconds();
+      const double rate = double(o.particles) * o.steps / seconds;
+      std::printf("backend %-7s mode %-13s particles %d steps %ld: %.3f s, %.4g particle-steps/s, "
+                  "%ld list builds, %.0f bytes/particle, mean KE %.3g J\n",
+                  backend_name<Space>(), mode == Accumulation::atomic ? "atomic" : "deterministic", o.particles, o.steps,
+                  seconds, rate, sim.counters().list_builds - builds0, double(sim.device_bytes()) / o.particles,
+                  sim.kinetic_energy() / o.particles);
+    }
+    return 0;
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  Kokkos::ScopeGuard guard(argc, argv);
+  Options o;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string key = argv[i];
+    if (key == "--particles") o.particles = std::atoi(argv[i + 1]);
+    else if (key == "--steps") o.steps = std::atol(argv[i + 1]);
+    else if (key == "--settle") o.settle = std::atol(argv[i + 1]);
+    else if (key == "--backend") o.backend = argv[i + 1];
+    else if (key.rfind("--kokkos", 0) == 0) --i;
+    else {
+      std::fprintf(stderr, "bench_bed: unknown option %s\n", key.c_str());
+      return 2;
+    }
+  }
+  return with_backend(o.backend, Bench{o});
+}

@@ -1,0 +1,241 @@
+#include "app/blender_setup.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <random>
+
+#include "core/error.hpp"
+#include "geometry/baffle.hpp"
+#include "geometry/canonical_text.hpp"
+#include "geometry/grid_cache.hpp"
+#include "geometry/sdf_grid.hpp"
+#include "geometry/tote_blender.hpp"
+#include "geometry/vessel.hpp"
+#include "laws/time_step.hpp"
+
+namespace tumble::app {
+namespace {
+
+int material_index(const config::CaseConfig& c, const std::string& name, const char* key) {
+  for (std::size_t i = 0; i < c.materials.size(); ++i)
+    if (c.materials[i].name == name) return static_cast<int>(i);
+  throw InputError(c.path + ": " + key + " = '" + name + "': no [[material]] of that name");
+}
+
+double grid_spacing(const config::CaseConfig& c) {
+  const auto& b = *c.blender;
+  const double r_min = 0.5 * b.diameter * (1.0 - b.polydispersity);
+  return b.grid_spacing > 0 ? b.grid_spacing : 0.5 * r_min;
+}
+
+WallInput grid_wall(const geometry::SdfGrid& g, const char* name, int material, bool containment) {
+  WallInput w;
+  w.name = name;
+  w.spec.kind = WallKind::grid;
+  w.spec.material = material;
+  w.spec.rotating = true;
+  w.spec.containment = containment;
+  w.spec.grid = g.shape;
+  w.phi = g.phi;
+  w.grad = g.grad;
+  return w;
+}
+
+Vec3 rotation_axis(const config::BlenderConfig& b) {
+  const double a = b.axis_offset_deg * M_PI / 180.0;
+  return Vec3{std::cos(a), std::sin(a), 0.0};
+}
+
+}  // namespace
+
+VesselGrids make_vessel_grids(const config::CaseConfig& c) {
+  const auto& b = *c.blender;
+  const double h = grid_spacing(c);
+  VesselGrids out;
+  // The tote walls and the baffle are separate walls, each with its own
+  // contact: a particle in the gap between a blade end and a wall touches both.
+  const geometry::SolidPtr walls = geometry::make_tote_walls(b.tote);
+  out.vessel = geometry::load_or_build_grid(b.grid_cache, "vessel\n" + geometry::canonical_text(b.tote), h, [&] {
+    return geometry::voxelise(*walls, geometry::tote_bounds(b.tote), h, 5 * h);
+  });
+  out.has_baffle = b.baffle_enabled;
+  std::optional<geometry::BaffleParams> baffle;
+  if (b.baffle_enabled) {
+    baffle = b.baffle;
+    const geometry::SolidPtr solid = geometry::make_baffle(b.baffle);
+    // The baffle grid covers the baffle and the particles near it; outside it
+    // the baffle is farther than the margin, so no contact is missed.
+    const double margin = 2.0 * b.diameter * (1.0 + b.polydispersity) + 3 * h;
+    out.baffle = geometry::load_or_build_grid(b.grid_cache, "baffle\n" + geometry::canonical_text(b.baffle), h, [&] {
+      return geometry::voxelise(*solid, geometry::baffle_bounds(b.baffle), h, margin);
+    });
+  }
+  out.closed_form_volume = geometry::vessel_volume_closed_form(b.tote, baffle);
+  return out;
+}
+
+BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::string>& log) {
+  if (!c.blender) throw InputError(c.path + ": not a blender case (no [blender] table)");
+  const auto& b = *c.blender;
+  BlenderWorld world;
+  Model& m = world.model;
+  for (const auto& mat : c.materials) {
+    m.particle_materials.push_back(mat.m);
+    m.wall_materials.push_back(mat.m);
+  }
+  m.particle_particle = c.particle_particle.resolved;
+  m.particle_wall = c.particle_wall.resolved;
+  m.gravity = c.gravity;
+  m.accumulation = c.accumulation;
+  m.check_every = c.check_every;
+  m.reorder_every = c.reorder_every;
+  const int wall_material = material_index(c, b.wall_material, "blender.wall_material");
+  const int particle_material = material_index(c, b.particle_material, "fill.material");
+
+  VesselGrids grids = make_vessel_grids(c);
+  world.grid_spacing = grid_spacing(c);
+  world.free_volume = geometry::free_volume(grids.vessel) - (grids.has_baffle ? geometry::solid_volume(grids.baffle) : 0.0);
+  world.closed_form_volume = grids.closed_form_volume;
+  world.grid_bytes = geometry::memory_bytes(grids.vessel) + (grids.has_baffle ? geometry::memory_bytes(grids.baffle) : 0);
+  m.walls.push_back(grid_wall(grids.vessel, "vessel", wall_material, true));
+  if (grids.has_baffle) m.walls.push_back(grid_wall(grids.baffle, "baffle", wall_material, false));
+  log.push_back("geometry: free volume " + std::to_string(world.free_volume * 1e3) + " L from the grid (closed form " +
+                std::to_string(world.closed_form_volume * 1e3) + " L), spacing " +
+                std::to_string(world.grid_spacing * 1e3) + " mm");
+
+  // Particle count: given, or a fill fraction of the free volume as a loose
+  // bed of bulk solid fraction 0.6.
+  const double d = b.diameter, pd = b.polydispersity;
+  const double mean_volume = M_PI / 6.0 * d * d * d * (1.0 + pd * pd);  // <d^3> of a uniform +-pd spread, to O(pd^2)
+  long count = b.count ? *b.count : static_cast<long>(*b.fill_fraction * world.free_volume * 0.6 / mean_volume);
+  if (count < 1) throw InputError(c.path + ": [fill] gives no particles");
+
+  // Jittered simple-cubic lattice in the free volume, filled from the bottom;
+  // the bed then settles under gravity.
+  const double d_max = d * (1.0 + pd);
+  const double pitch = 1.08 * d_max;
+  const geometry::BoundingBox box = geometry::tote_bounds(b.tote);
+  std::mt19937_64 rng(b.seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  struct Site {
+    double x, y, z;
+  };
+  std::vector<Site> sites;
+  for (double z = box.lo.z() + 0.5 * pitch; z < box.hi.z(); z += pitch)
+    for (double y = box.lo.y() + 0.5 * pitch; y < box.hi.y(); y += pitch)
+      for (double x = box.lo.x() + 0.5 * pitch; x < box.hi.x(); x += pitch) {
+        const Vec3 p{x, y, z};
+        const auto sv = geometry::sample_grid(grids.vessel.shape, grids.vessel.phi.data(), grids.vessel.grad.data(), p);
+        if (!sv.inside || sv.phi < 0.55 * d_max + 0.02 * d) continue;
+        if (grids.has_baffle) {
+          const auto sb = geometry::sample_grid(grids.baffle.shape, grids.baffle.phi.data(), grids.baffle.grad.data(), p);
+          if (sb.inside && sb.phi < 0.55 * d_max + 0.02 * d) continue;
+        }
+        sites.push_back({x, y, z});
+      }
+  if (static_cast<long>(sites.size()) < count)
+    throw InputError(c.path + ": [fill] asks for " + std::to_string(count) + " particles but only " +
+                     std::to_string(sites.size()) + " fit in the vessel as a loose lattice; lower fill.count / fill.fill_fraction");
+  std::uniform_real_distribution<double> spread(1.0 - pd, 1.0 + pd);
+  for (long i = 0; i < count; ++i) {
+    const Site& s = sites[i];  // lowest sites first (z outermost)
+    ParticleSpec p;
+    const double jitter = 0.03 * d;
+    p.x = {s.x + jitter * unit(rng), s.y + jitter * unit(rng), s.z + jitter * unit(rng)};
+    p.radius = 0.5 * d * (pd > 0 ? spread(rng) : 1.0);
+    p.material = particle_material;
+    m.particles.push_back(p);
+  }
+  log.push_back("filling: " + std::to_string(count) + " particles of " + std::to_string(d * 1e3) + " mm (+-" +
+                std::to_string(pd * 100) + " %)");
+
+  // Time step and skin from the particles.
+  const auto& pm = m.particle_materials[particle_material];
+  const double r_min = 0.5 * d * (1.0 - pd);
+  const laws::TimeStepLimits limits =
+      laws::time_step_limits(r_min, pm.density, pm.youngs_modulus, pm.poisson_ratio, c.characteristic_speed);
+  m.dt = c.time_step ? *c.time_step : limits.recommended;
+  const std::string problem = laws::check_time_step(m.dt, limits);
+  if (!problem.empty()) throw InputError(c.path + ": simulation.time_step: " + problem);
+  m.skin = c.skin > 0 ? c.skin : 0.2 * 0.5 * d_max;
+
+  world.axis = rotation_axis(b);
+  const double axis_height = b.axis_height ? *b.axis_height : 0.5 * b.tote.bin_height;
+  world.centre = Vec3{0.0, 0.0, axis_height};
+  m.rotation.enabled = false;
+  m.rotation.axis = world.axis;
+  m.rotation.centre = world.centre;
+  m.rotation.omega = b.rpm * 2.0 * M_PI / 60.0;
+  m.rotation.ramp_time = b.ramp_time;
+  world.revolution_time = 60.0 / b.rpm;
+  world.analysis = analysis_frame(c);
+  return world;
+}
+
+std::vector<int> loading_species(const std::string& profile, const std::vector<std::array<double, 3>>& body, Vec3 axis,
+                                 Vec3 centre, unsigned seed) {
+  const std::size_t n = body.size();
+  std::vector<int> species(n, 0);
+  std::vector<double> key(n);
+  // Horizontal direction perpendicular to the axis (front-back split).
+  const Vec3 across = Vec3{-axis.y, axis.x, 0.0};
+  const double across_norm = norm(across);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 r{body[i][0] - centre.x, body[i][1] - centre.y, body[i][2] - centre.z};
+    if (profile == "axial") key[i] = dot(r, axis);
+    else if (profile == "top-bottom") key[i] = r.z;
+    else if (profile == "front-back") key[i] = across_norm > 0 ? dot(r, across) / across_norm : r.y;
+    else if (profile == "random") key[i] = 0;
+    else throw InputError("fill.loading = '" + profile + "': must be one of axial, top-bottom, front-back, random");
+  }
+  std::vector<std::size_t> order(n);
+  std::iota(order.begin(), order.end(), 0);
+  if (profile == "random") {
+    std::mt19937_64 rng(seed);
+    std::shuffle(order.begin(), order.end(), rng);
+  } else {
+    std::stable_sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return key[a] < key[b]; });
+  }
+  // Species A (0): the lower half of the key (left / bottom / back), B (1) the rest.
+  for (std::size_t k = n / 2; k < n; ++k) species[order[k]] = 1;
+  return species;
+}
+
+std::vector<std::array<double, 3>> to_body_frame(const std::vector<double>& x, const Mat3& rotation, Vec3 centre) {
+  const std::size_t n = x.size() / 3;
+  std::vector<std::array<double, 3>> out(n);
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec3 b = transpose_times(rotation, Vec3{x[3 * i], x[3 * i + 1], x[3 * i + 2]} - centre) + centre;
+    out[i] = {b.x, b.y, b.z};
+  }
+  return out;
+}
+
+AnalysisFrame analysis_frame(const config::CaseConfig& c) {
+  const auto& b = *c.blender;
+  AnalysisFrame f;
+  f.axis = rotation_axis(b);
+  f.centre = Vec3{0.0, 0.0, b.axis_height ? *b.axis_height : 0.5 * b.tote.bin_height};
+  f.cell_size = b.cell_size > 0 ? b.cell_size : 5.0 * b.diameter;
+  f.min_particles = b.min_particles;
+  const geometry::BoundingBox box = geometry::tote_bounds(b.tote);
+  f.origin = {box.lo.x(), box.lo.y(), box.lo.z()};
+  return f;
+}
+
+analysis::MixingSample mixing_sample(const std::vector<std::array<double, 3>>& body, const std::vector<int>& species,
+                                     const AnalysisFrame& frame, double revolutions, double time) {
+  const analysis::CellSpec cells{frame.cell_size, frame.min_particles};
+  const std::array<double, 3> axis{frame.axis.x, frame.axis.y, frame.axis.z};
+  const std::array<double, 3> centre{frame.centre.x, frame.centre.y, frame.centre.z};
+  analysis::MixingSample s;
+  s.revolutions = revolutions;
+  s.time_s = time;
+  s.full = analysis::lacey_3d(body, species, cells, frame.origin);
+  s.axial = analysis::lacey_axial(body, species, axis, centre, cells);
+  s.radial = analysis::lacey_radial(body, species, axis, centre, cells);
+  return s;
+}
+
+}  // namespace tumble::app

@@ -1,0 +1,22 @@
+// app/checkpoint_file: a Simulation checkpoint plus the run's own progress
+// (phase, rotation start, species assignment) as an HDF5 array bundle
+// (io/array_bundle). Restarting from it continues bitwise (same backend and
+// thread count), because it holds the neighbour list exactly as built.
+#pragma once
+#include <string>
+
+#include "integration/checkpoint_data.hpp"
+
+namespace tumble::app {
+
+struct RunProgress {
+  std::string phase;           // "settled" or "rotating"
+  double rotation_start = 0;   // s, absolute simulation time
+  std::string case_text;       // the resolved case the run was started with
+  std::string backend;
+};
+
+void write_checkpoint(const std::string& path, const SimulationCheckpoint& c, const RunProgress& progress);
+SimulationCheckpoint read_checkpoint(const std::string& path, RunProgress& progress);
+
+}  // namespace tumble::app

@@ -1,0 +1,67 @@
+// app/cmd_analyze: `tumble analyze RUN_DIR` recomputes the mixing indices
+// from a run's snapshots (body-frame positions and species), e.g. with
+// another cell size, and writes them into RUN_DIR/analysis/ (never over the
+// run's own results).
+#include <cstdio>
+
+#include "analysis/mixing_rate.hpp"
+#include "analysis/plots.hpp"
+#include "analysis/time_series.hpp"
+#include "app/blender_setup.hpp"
+#include "app/commands.hpp"
+#include "app/run_directory.hpp"
+#include "config/case_file.hpp"
+#include "core/error.hpp"
+#include "io/snapshots.hpp"
+
+namespace tumble::app {
+namespace {
+struct AnalyzeOptions {
+  std::string run_dir;
+  double cell_size = 0;
+  int min_particles = 0;
+} analyze_options;
+
+int run_analyze() {
+  const auto& o = analyze_options;
+  const RunPaths paths{o.run_dir};
+  if (!file_exists(paths.case_copy())) throw InputError(o.run_dir + ": not a tumble run directory (no case.toml)");
+  const config::CaseConfig c = config::read_case(paths.case_copy());
+  if (!c.blender) throw InputError(paths.case_copy() + ": not a blender case");
+  AnalysisFrame frame = analysis_frame(c);
+  if (o.cell_size > 0) frame.cell_size = o.cell_size;
+  if (o.min_particles > 0) frame.min_particles = o.min_particles;
+  const auto files = io::list_snapshot_frames(paths.snapshots());
+  if (files.empty()) throw InputError(paths.snapshots() + ": no snapshots to analyse");
+  std::vector<analysis::MixingSample> samples;
+  for (const auto& f : files) {
+    const io::SnapshotFrame s = io::read_snapshot(f);
+    std::vector<std::array<double, 3>> body(s.n);
+    for (std::size_t i = 0; i < s.n; ++i) body[i] = {s.position_body[3 * i], s.position_body[3 * i + 1], s.position_body[3 * i + 2]};
+    samples.push_back(mixing_sample(body, s.species, frame, s.revolutions, s.time));
+  }
+  const std::string out = o.run_dir + "/analysis";
+  make_directories(out);
+  analysis::write_time_series_csv(out + "/mixing.csv", samples);
+  const analysis::IndexRates rates = analysis::fit_index_rates(samples);
+  analysis::write_rates_csv(out + "/rates.csv", rates);
+  std::string message;
+  const bool plotted = analysis::plot_mixing_curves(samples, out + "/mixing.png", "tumble analyze: " + o.run_dir, &message, rates);
+  std::printf("%zu snapshots analysed with %.4g m cells (min %d particles)\n", files.size(), frame.cell_size,
+              frame.min_particles);
+  std::printf("mixing rate k per revolution: full %.4g, axial %.4g, radial %.4g\n", rates.full.k, rates.axial.k, rates.radial.k);
+  std::printf("written: %s/mixing.csv, %s/rates.csv%s\n", out.c_str(), out.c_str(),
+              plotted ? (", " + out + "/mixing.png").c_str() : (" (no plot: " + message + ")").c_str());
+  return 0;
+}
+}  // namespace
+
+Command register_analyze(CLI::App& app) {
+  auto* cmd = app.add_subcommand("analyze", "recompute mixing indices of a run from its snapshots");
+  cmd->add_option("run_dir", analyze_options.run_dir, "run directory")->required()->check(CLI::ExistingDirectory);
+  cmd->add_option("--cell-size", analyze_options.cell_size, "sampling cell size, m (default: the case's)")->check(CLI::PositiveNumber);
+  cmd->add_option("--min-particles", analyze_options.min_particles, "cells with fewer particles are skipped")->check(CLI::PositiveNumber);
+  return {cmd, [](const CommonOptions&) { return run_analyze(); }};
+}
+
+}  // namespace tumble::app

@@ -1,0 +1,43 @@
+// app/cmd_calibrate: `tumble calibrate` prints the restitution <-> normal
+// damping mapping of the contact law (laws/restitution), so users can pick
+// c_n for a measured restitution or see what a c_n means.
+#include <cstdio>
+
+#include "app/commands.hpp"
+#include "laws/restitution.hpp"
+
+namespace tumble::app {
+namespace {
+struct CalibrateOptions {
+  double restitution = -1;
+  double damping = -1;
+} calibrate_options;
+}  // namespace
+
+Command register_calibrate(CLI::App& app) {
+  auto* cmd = app.add_subcommand("calibrate", "restitution coefficient <-> damping coefficient c_n of the contact law");
+  cmd->add_option("--restitution", calibrate_options.restitution, "print c_n for this e")->check(CLI::Range(0.01, 1.0));
+  cmd->add_option("--damping", calibrate_options.damping, "print e for this c_n")->check(CLI::NonNegativeNumber);
+  return {cmd, [](const CommonOptions&) {
+            const auto& o = calibrate_options;
+            if (o.restitution >= 0) {
+              std::printf("restitution %.6g -> c_n %.8g\n", o.restitution, laws::damping_from_restitution(o.restitution));
+              return 0;
+            }
+            if (o.damping >= 0) {
+              const auto s = laws::dimensionless_impact(o.damping);
+              std::printf("c_n %.6g -> restitution %.8g (contact time %.5g T, max overlap %.5g X)\n", o.damping,
+                          s.restitution, s.duration, s.max_overlap);
+              return 0;
+            }
+            std::printf("# Restitution e against the normal damping coefficient c_n of\n"
+                        "# F_dn = -c_n (6 m* Y* sqrt(R* delta))^0.5 V_n (clipped, never attractive).\n"
+                        "# e depends on c_n only (independent of speed, size and stiffness).\n"
+                        "#   e        c_n\n");
+            for (double e = 0.1; e < 0.999; e += 0.1) std::printf("  %.2f   %.6f\n", e, laws::damping_from_restitution(e));
+            std::printf("  %.2f   %.6f\n", 0.95, laws::damping_from_restitution(0.95));
+            return 0;
+          }};
+}
+
+}  // namespace tumble::app

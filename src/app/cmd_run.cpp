@@ -1,0 +1,338 @@
+// app/cmd_run: `tumble run CASE`. Explicit cases (particles and planes listed
+// in the file) run for simulation.duration and write trajectories; blender
+// cases fill, settle, colour, rotate, analyse and write the study's outputs.
+// The time loop is templated on the backend; everything else is host code.
+#include <Kokkos_Core.hpp>
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <iostream>
+#include <sstream>
+
+#include "analysis/mixing_rate.hpp"
+#include "analysis/pattern_picture.hpp"
+#include "analysis/plots.hpp"
+#include "analysis/time_series.hpp"
+#include "app/blender_setup.hpp"
+#include "app/checkpoint_file.hpp"
+#include "app/commands.hpp"
+#include "app/progress.hpp"
+#include "app/run_directory.hpp"
+#include "app/run_options.hpp"
+#include "config/case_file.hpp"
+#include "config/model_builder.hpp"
+#include "core/backend.hpp"
+#include "integration/simulation.hpp"
+#include "io/atomic_file.hpp"
+#include "io/csv_writer.hpp"
+#include "io/snapshots.hpp"
+
+namespace tumble::app {
+namespace {
+
+std::atomic<bool> interrupted{false};
+extern "C" void on_interrupt(int) { interrupted = true; }
+
+struct InterruptGuard {
+  void (*previous)(int);
+  InterruptGuard() { previous = std::signal(SIGINT, on_interrupt); }
+  ~InterruptGuard() { std::signal(SIGINT, previous); }
+};
+
+std::string fmt(const char* f, double a) {
+  char text[64];
+  std::snprintf(text, sizeof text, f, a);
+  return text;
+}
+
+// ----------------------------------------------------------------- explicit
+template <class Space>
+int run_explicit(const RunOptions& o, const config::CaseConfig& c, const RunPaths& paths) {
+  const Model model = config::build_explicit_model(c);
+  Simulation<Space> sim(model);
+  std::vector<std::string> columns = {"time", "id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy", "fz"};
+  io::CsvWriter trajectory(paths.dir + "/trajectory.csv", columns);
+  const long total = static_cast<long>(std::ceil(c.duration / model.dt - 1e-9));
+  const long every = c.trajectory_interval > 0 ? std::max(1L, std::lround(c.trajectory_interval / model.dt)) : 1;
+  auto write_rows = [&] {
+    if (c.trajectory_ids.empty()) return;
+    const HostParticles h = sim.download();
+    for (long long want : c.trajectory_ids)
+      for (int i = 0; i < h.n; ++i)
+        if (h.id[i] == want) {
+          std::vector<double> row = {sim.time(), double(want)};
+          for (const auto* a : {&h.x, &h.v, &h.w, &h.force})
+            for (int k = 0; k < 3; ++k) row.push_back((*a)[3 * i + k]);
+          trajectory.write_row(row);
+        }
+  };
+  InterruptGuard guard;
+  Progress progress(double(total), "steps");
+  write_rows();
+  for (long done = 0; done < total;) {
+    const long chunk = std::min(every, total - done);
+    sim.run_steps(chunk);
+    done += chunk;
+    write_rows();
+    if (!o.quiet) progress.update(double(done), backend_name<Space>());
+    if (interrupted) {
+      trajectory.finish();
+      throw RunAborted("interrupted at t = " + fmt("%.6g", sim.time()) + " s; trajectory written up to there");
+    }
+  }
+  progress.finish();
+  sim.check_health();
+  trajectory.finish();
+  if (c.write_final_state) {
+    const HostParticles h = sim.download();
+    io::CsvWriter final_state(paths.dir + "/final_state.csv",
+                              {"id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "radius", "material", "species"});
+    std::vector<int> order(h.n);
+    for (int i = 0; i < h.n; ++i) order[h.id[i]] = i;
+    for (int i : order) {
+      std::vector<double> row = {double(h.id[i])};
+      for (const auto* a : {&h.x, &h.v, &h.w})
+        for (int k = 0; k < 3; ++k) row.push_back((*a)[3 * i + k]);
+      row.push_back(h.radius[i]);
+      row.push_back(h.material[i]);
+      row.push_back(h.species[i]);
+      final_state.write_row(row);
+    }
+    final_state.finish();
+  }
+  std::cout << "tumble: " << total << " steps of " << model.dt << " s on " << backend_name<Space>() << "; results in "
+            << paths.dir << "/ (trajectory.csv" << (c.write_final_state ? ", final_state.csv" : "") << ")\n";
+  return 0;
+}
+
+// ------------------------------------------------------------------ blender
+struct BlenderOutputs {
+  const config::BlenderConfig& b;
+  const BlenderWorld& world;
+  const RunPaths& paths;
+  std::vector<analysis::MixingSample> samples;
+  io::SnapshotSeries snapshots;
+};
+
+io::SnapshotFrame make_frame(const HostParticles& h, const std::vector<std::array<double, 3>>& body, double time,
+                             double revolutions, long step) {
+  io::SnapshotFrame f;
+  f.time = time;
+  f.revolutions = revolutions;
+  f.step = step;
+  f.n = h.n;
+  f.position = h.x;
+  f.velocity = h.v;
+  f.angular_velocity = h.w;
+  f.radius = h.radius;
+  f.species = h.species;
+  f.id.assign(h.id.begin(), h.id.end());
+  f.position_body.reserve(3 * body.size());
+  for (const auto& p : body) f.position_body.insert(f.position_body.end(), p.begin(), p.end());
+  return f;
+}
+
+void write_pictures(const std::vector<std::array<double, 3>>& body, const HostParticles& h, const BlenderWorld& w,
+                    const config::BlenderConfig& b, double revolutions, const std::string& dir) {
+  const std::array<double, 3> axis{w.axis.x, w.axis.y, w.axis.z}, centre{w.centre.x, w.centre.y, w.centre.z};
+  const double extent = 1.25 * std::sqrt(2.0) * std::max(b.tote.bin_width, b.tote.bin_height + b.tote.hopper_height);
+  for (auto kind : {analysis::SliceKind::radial, analysis::SliceKind::axial}) {
+    analysis::SliceSpec s;
+    s.kind = kind;
+    s.half_thickness = 0.75 * b.diameter;
+    s.metres_per_pixel = extent / 600.0;
+    s.view_width = extent;
+    s.view_height = extent;
+    s.default_radius = 0.5 * b.diameter;
+    char name[160];
+    std::snprintf(name, sizeof name, "%s/%s_rev%06.3f.png", dir.c_str(),
+                  kind == analysis::SliceKind::radial ? "radial" : "axial", revolutions);
+    analysis::write_cross_section_png(body, h.species, h.radius, axis, centre, s, name);
+  }
+}
+
+template <class Space>
+int run_blender(const RunOptions& o, const config::CaseConfig& c, const RunPaths& paths) {
+  const config::BlenderConfig& b = *c.blender;
+  std::vector<std::string> log;
+  BlenderWorld world = make_blender_world(c, log);
+  if (!o.quiet)
+    for (const auto& line : log) std::cerr << "tumble: " << line << "\n";
+  Simulation<Space> sim(world.model);
+  RunProgress progress_state;
+  progress_state.case_text = c.text;
+  progress_state.backend = backend_name<Space>();
+  InterruptGuard guard;
+
+  auto save = [&](const std::string& path) { write_checkpoint(path, sim.checkpoint(), progress_state); };
+  std::vector<analysis::MixingSample> samples;
+
+  if (o.resume || !o.settled_from.empty()) {
+    RunProgress saved;
+    const std::string from = o.resume ? paths.checkpoint() : o.settled_from;
+    const SimulationCheckpoint cp = read_checkpoint(from, saved);
+    sim.restore(cp);
+    progress_state.phase = saved.phase;
+    progress_state.rotation_start = saved.rotation_start;
+    if (o.resume && file_exists(paths.mixing())) samples = analysis::read_time_series_csv(paths.mixing());
+    if (!o.quiet) std::cerr << "tumble: continuing from " << from << " (t = " << sim.time() << " s, phase " << saved.phase << ")\n";
+  } else {
+    // Settle with the vessel at rest until the bed is quiet.
+    const long chunk = std::max(1L, std::lround(0.01 / sim.dt()));
+    Progress settling(b.settle_time, "s settling");
+    while (sim.time() < b.settle_time) {
+      sim.run_steps(chunk);
+      sim.check_health();
+      const double mean_energy = sim.kinetic_energy() / sim.particle_count();
+      if (!o.quiet) settling.update(sim.time(), "mean kinetic energy " + fmt("%.3g", mean_energy) + " J");
+      if (mean_energy < b.settle_energy && sim.time() > 0.05) break;
+      if (interrupted) throw RunAborted("interrupted while settling; nothing to resume from yet");
+    }
+    settling.finish();
+    progress_state.phase = "settled";
+    save(paths.settled());
+  }
+
+  if (progress_state.phase == "settled") {
+    // Colour by the loading profile in the body frame (still at rest).
+    const HostParticles h = sim.download();
+    std::vector<std::array<double, 3>> by_id(h.n);
+    const auto body = to_body_frame(h.x, Mat3{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, world.centre);
+    for (int i = 0; i < h.n; ++i) by_id[h.id[i]] = body[i];
+    sim.set_species_by_id(loading_species(b.loading, by_id, world.axis, world.centre, b.seed));
+    progress_state.phase = "rotating";
+    progress_state.rotation_start = sim.time();
+    if (!o.quiet) std::cerr << "tumble: settled at t = " << sim.time() << " s; loading '" << b.loading << "', rotating\n";
+  }
+  RotationSchedule rotation = world.model.rotation;
+  rotation.enabled = true;
+  rotation.start_time = progress_state.rotation_start;
+  sim.set_rotation(rotation);
+
+  auto revolutions = [&] { return rotation.angle_at(sim.time()) / (2.0 * M_PI); };
+  io::SnapshotSeries snapshots = o.resume ? io::SnapshotSeries::reopen(paths.snapshots(), "particles", sim.step_count())
+                                          : io::SnapshotSeries(paths.snapshots());
+  std::vector<double> pictures = b.pictures_at;
+  if (pictures.empty()) pictures = {0.0, 0.5 * b.revolutions, b.revolutions};
+
+  // Event schedule in revolutions: the next multiple of each interval.
+  auto next_multiple = [](double now, double interval) {
+    return interval > 0 ? (std::floor(now / interval + 1e-9) + 1.0) * interval : 1e300;
+  };
+  auto observe = [&](double n_rev, bool force_all) {
+    const HostParticles h = sim.download();
+    const auto body = to_body_frame(h.x, sim.body_motion().rotation, world.centre);
+    const double tol = 1e-6;
+    auto on = [&](double interval) {
+      return interval > 0 && std::fabs(n_rev / interval - std::round(n_rev / interval)) < tol / interval * 1e3;
+    };
+    if (on(b.analysis_interval) || force_all) {
+      samples.push_back(mixing_sample(body, h.species, world.analysis, n_rev, sim.time()));
+      analysis::write_time_series_csv(paths.mixing(), samples);
+    }
+    if (on(b.snapshot_interval) || force_all) snapshots.append(make_frame(h, body, sim.time(), n_rev, sim.step_count()));
+    for (double p : pictures)
+      if (std::fabs(p - n_rev) < 1e-6 * std::max(1.0, p)) write_pictures(body, h, world, b, n_rev, paths.pictures());
+  };
+
+  if (!o.resume) observe(0.0, true);
+  const double end = o.stop_after_revolutions >= 0 ? std::min(o.stop_after_revolutions, b.revolutions) : b.revolutions;
+  Progress progress(b.revolutions, "revolutions");
+  const auto wall_start = std::chrono::steady_clock::now();
+  const long steps_start = sim.step_count();
+  while (revolutions() < end - 1e-9) {
+    const double now = revolutions();
+    double target = std::min({next_multiple(now, b.analysis_interval), next_multiple(now, b.snapshot_interval),
+                              next_multiple(now, b.checkpoint_interval), end});
+    for (double p : pictures)
+      if (p > now + 1e-9) target = std::min(target, p);
+    // Step until the body has turned to the target; one step beyond is never
+    // taken: the last step lands on or just past it.
+    while (revolutions() < target - 1e-9) {
+      const double speed = std::max(sim.body_motion().omega, 0.05 * rotation.omega) / (2.0 * M_PI);
+      const long steps = std::max(1L, static_cast<long>(std::floor((target - revolutions()) / (speed * sim.dt()))));
+      sim.run_steps(std::min(steps, 2000L));
+      if (interrupted) break;
+    }
+    if (interrupted) {
+      save(paths.checkpoint());
+      throw RunAborted("interrupted at " + fmt("%.4g", revolutions()) + " revolutions; checkpoint " + paths.checkpoint() +
+                       " written; continue with --resume");
+    }
+    sim.check_health();
+    const double n_rev = target;
+    observe(n_rev, false);
+    if (std::fabs(n_rev / b.checkpoint_interval - std::round(n_rev / b.checkpoint_interval)) < 1e-6 || n_rev >= end - 1e-9)
+      save(paths.checkpoint());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const double rate = seconds > 0 ? double(sim.step_count() - steps_start) * sim.particle_count() / seconds : 0.0;
+    if (!o.quiet) progress.update(n_rev, fmt("%.3g particle-steps/s", rate));
+  }
+  progress.finish();
+  if (end < b.revolutions) {
+    std::cout << "tumble: stopped after " << end << " revolutions as asked; continue with --resume\n";
+    return 0;
+  }
+
+  const analysis::IndexRates rates = analysis::fit_index_rates(samples);
+  analysis::write_rates_csv(paths.rates(), rates);
+  std::string message;
+  const bool plotted = analysis::plot_mixing_curves(samples, paths.curves(), "tumble: " + c.path, &message, rates);
+  io::write_file_atomically(paths.done_marker(), "finished at t = " + fmt("%.9g", sim.time()) + " s\n");
+  std::cout << "tumble: " << sim.particle_count() << " particles, " << b.revolutions << " revolutions on "
+            << backend_name<Space>() << "\n"
+            << "  mixing rate k per revolution: full " << fmt("%.4g", rates.full.k) << ", axial " << fmt("%.4g", rates.axial.k)
+            << ", radial " << fmt("%.4g", rates.radial.k) << "\n"
+            << "  time series: " << paths.mixing() << "\n  rates:       " << paths.rates() << "\n"
+            << "  curves:      " << (plotted ? paths.curves() : "(not plotted: " + message + ")") << "\n"
+            << "  pictures:    " << paths.pictures() << "/\n  snapshots:   " << snapshots.xdmf_path()
+            << " (open in ParaView)\n  checkpoint:  " << paths.checkpoint() << "\n";
+  return 0;
+}
+
+struct RunOnBackend {
+  const RunOptions& options;
+  const config::CaseConfig& config;
+  const RunPaths& paths;
+  template <class Space>
+  int operator()() const {
+    return config.blender ? run_blender<Space>(options, config, paths) : run_explicit<Space>(options, config, paths);
+  }
+};
+
+RunOptions run_options;
+
+}  // namespace
+
+int run_case(const RunOptions& o, const std::string& backend) {
+  // Read and validate everything before the run directory is touched.
+  config::CaseConfig c;
+  if (o.resume) {
+    const RunPaths probe{o.out_dir.empty() ? default_run_directory(o.case_path) : o.out_dir};
+    if (!file_exists(probe.case_copy())) throw InputError("--resume: " + probe.case_copy() + " is missing");
+    c = config::read_case(probe.case_copy(), o.overrides);
+  } else {
+    c = config::read_case(o.case_path, o.overrides);
+  }
+  if (!c.blender && (o.resume || !o.settled_from.empty()))
+    throw InputError("--resume and --from-settled apply to blender cases only");
+  const std::string dir = o.out_dir.empty() ? default_run_directory(o.case_path) : o.out_dir;
+  const RunPaths paths = prepare_run_directory(dir, o.resume);
+  if (!o.resume) io::write_file_atomically(paths.case_copy(), c.text);
+  return with_backend(backend, RunOnBackend{o, c, paths});
+}
+
+Command register_run(CLI::App& app) {
+  auto* cmd = app.add_subcommand("run", "run a case: an explicit case or a blender mixing study");
+  cmd->add_option("case", run_options.case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--set", run_options.overrides, "override a case value, e.g. --set baffle.blade_length=0.16");
+  cmd->add_option("--out", run_options.out_dir, "run directory (default runs/<case name>); must be new unless --resume");
+  cmd->add_flag("--resume", run_options.resume, "continue the run in --out from its checkpoint");
+  cmd->add_option("--from-settled", run_options.settled_from, "start from a settled bed (settled.h5 of an earlier run)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--stop-after", run_options.stop_after_revolutions, "checkpoint and stop after this many revolutions");
+  cmd->add_flag("--quiet", run_options.quiet, "no progress lines");
+  return {cmd, [](const CommonOptions& common) { return run_case(run_options, common.backend); }};
+}
+
+}  // namespace tumble::app

@@ -1,0 +1,137 @@
+// app/cmd_sweep: `tumble sweep CASE --vary key=v1,v2,...` runs every
+// combination of the varied values, one run directory each, and writes a
+// summary table and a plot of the mixing rates against the first varied
+// parameter. Re-running the same command resumes: finished runs (DONE) are
+// skipped, checkpointed ones continue, and an incomplete directory without a
+// checkpoint is set aside (renamed, never deleted) and started again.
+#include <cstdio>
+#include <ctime>
+#include <filesystem>
+#include <sstream>
+
+#include "analysis/plots.hpp"
+#include "analysis/time_series.hpp"
+#include "app/commands.hpp"
+#include "app/run_directory.hpp"
+#include "app/run_options.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+
+namespace tumble::app {
+namespace {
+
+struct SweepOptions {
+  std::string case_path;
+  std::vector<std::string> vary;
+  std::vector<std::string> overrides;
+  std::string out_dir;
+  double stop_after = -1;
+} sweep_options;
+
+struct Axis {
+  std::string key;
+  std::vector<std::string> values;
+};
+
+Axis parse_vary(const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0 || eq + 1 == text.size())
+    throw InputError("--vary " + text + ": expected key=v1,v2,...");
+  Axis a{text.substr(0, eq), {}};
+  std::stringstream values(text.substr(eq + 1));
+  for (std::string v; std::getline(values, v, ',');)
+    if (!v.empty()) a.values.push_back(v);
+  if (a.values.empty()) throw InputError("--vary " + text + ": no values");
+  return a;
+}
+
+std::string safe_name(const std::string& s) {
+  std::string out;
+  for (char ch : s) out += (std::isalnum(static_cast<unsigned char>(ch)) || ch == '.' || ch == '-' || ch == '_') ? ch : '_';
+  return out;
+}
+
+int run_sweep(const CommonOptions& common) {
+  const auto& o = sweep_options;
+  std::vector<Axis> axes;
+  for (const auto& v : o.vary) axes.push_back(parse_vary(v));
+  if (axes.empty()) throw InputError("tumble sweep: give at least one --vary key=v1,v2,...");
+  const std::string root = o.out_dir.empty() ? default_run_directory(o.case_path) + "-sweep" : o.out_dir;
+  make_directories(root);
+
+  std::vector<std::size_t> index(axes.size(), 0);
+  std::ostringstream summary;
+  for (const auto& a : axes) summary << a.key << ",";
+  summary << "k_full,k_axial,k_radial,m0_full,m0_axial,m0_radial,run_dir\n";
+  std::vector<double> xs;
+  std::vector<analysis::IndexRates> all_rates;
+  bool numeric_first = true;
+  int finished = 0, total = 0;
+  for (;;) {
+    ++total;
+    RunOptions run;
+    run.case_path = o.case_path;
+    run.overrides = o.overrides;
+    run.stop_after_revolutions = o.stop_after;
+    std::string name;
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      const std::string& value = axes[k].values[index[k]];
+      run.overrides.push_back(axes[k].key + "=" + value);
+      name += (name.empty() ? "" : "_") + safe_name(axes[k].key + "=" + value);
+    }
+    run.out_dir = root + "/" + name;
+    const RunPaths paths{run.out_dir};
+    if (file_exists(paths.done_marker())) {
+      std::fprintf(stderr, "tumble sweep: %s finished earlier, skipped\n", name.c_str());
+    } else {
+      if (file_exists(paths.checkpoint())) {
+        run.resume = true;
+      } else if (file_exists(run.out_dir)) {
+        const std::string aside = run.out_dir + ".incomplete-" + std::to_string(std::time(nullptr));
+        std::filesystem::rename(run.out_dir, aside);
+        std::fprintf(stderr, "tumble sweep: %s had no checkpoint; moved to %s and started again\n", name.c_str(), aside.c_str());
+      }
+      std::fprintf(stderr, "tumble sweep: run %s%s\n", name.c_str(), run.resume ? " (resuming)" : "");
+      run_case(run, common.backend);
+    }
+    if (file_exists(paths.rates())) {
+      const analysis::IndexRates r = analysis::read_rates_csv(paths.rates());
+      for (std::size_t k = 0; k < axes.size(); ++k) summary << axes[k].values[index[k]] << ",";
+      summary << r.full.k << "," << r.axial.k << "," << r.radial.k << "," << r.full.m0 << "," << r.axial.m0 << ","
+              << r.radial.m0 << "," << run.out_dir << "\n";
+      try {
+        xs.push_back(std::stod(axes[0].values[index[0]]));
+      } catch (...) {
+        numeric_first = false;
+      }
+      all_rates.push_back(r);
+      ++finished;
+    }
+    std::size_t k = 0;
+    while (k < axes.size() && ++index[k] == axes[k].values.size()) index[k++] = 0;
+    if (k == axes.size()) break;
+  }
+  io::write_file_atomically(root + "/summary.csv", summary.str());
+  std::printf("tumble sweep: %d of %d runs finished; summary %s/summary.csv\n", finished, total, root.c_str());
+  if (finished > 0 && numeric_first && axes.size() == 1) {
+    std::string message;
+    if (analysis::plot_rate_vs_parameter(xs, all_rates, axes[0].key, root + "/rates.png", "tumble sweep", &message))
+      std::printf("  plot: %s/rates.png\n", root.c_str());
+    else
+      std::printf("  no plot: %s\n", message.c_str());
+  }
+  return 0;
+}
+}  // namespace
+
+Command register_sweep(CLI::App& app) {
+  auto* cmd = app.add_subcommand("sweep", "run a case for every combination of varied values (resumable)");
+  cmd->add_option("case", sweep_options.case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
+  cmd->add_option("--vary", sweep_options.vary, "key=v1,v2,... (repeatable)")->required();
+  cmd->add_option("--set", sweep_options.overrides, "override a case value for every run");
+  cmd->add_option("--out", sweep_options.out_dir, "sweep directory (default runs/<case name>-sweep)");
+  cmd->add_option("--stop-after", sweep_options.stop_after, "stop each run after this many revolutions (testing)");
+  return {cmd, run_sweep};
+}
+
+}  // namespace tumble::app

@@ -1,0 +1,30 @@
+// app/run_directory: where a run's files go. A new run never writes into an
+// existing non-empty directory (a user's earlier results are never touched);
+// --resume requires the directory and its checkpoint.
+#pragma once
+#include <string>
+
+namespace tumble::app {
+
+struct RunPaths {
+  std::string dir;
+  std::string checkpoint() const { return dir + "/checkpoint.h5"; }
+  std::string settled() const { return dir + "/settled.h5"; }
+  std::string case_copy() const { return dir + "/case.toml"; }
+  std::string mixing() const { return dir + "/mixing.csv"; }
+  std::string rates() const { return dir + "/rates.csv"; }
+  std::string curves() const { return dir + "/mixing.png"; }
+  std::string snapshots() const { return dir + "/snapshots"; }
+  std::string pictures() const { return dir + "/pictures"; }
+  std::string done_marker() const { return dir + "/DONE"; }
+};
+
+// Throws InputError when a new run would write into an existing non-empty
+// directory, or a resumed run finds no checkpoint.
+RunPaths prepare_run_directory(const std::string& dir, bool resume);
+
+bool file_exists(const std::string& path);
+void make_directories(const std::string& path);
+std::string default_run_directory(const std::string& case_path);
+
+}  // namespace tumble::app

@@ -1,0 +1,118 @@
+// [blender], [baffle], [grid], [fill], [analysis]: a tote-blender case
+// (SPEC.md sections 2-4). Vessel and baffle defaults are the geometry
+// module's (the assumed 14-litre tote and the study's five-bladed baffle);
+// the geometry validators have the last word, their messages prefixed with
+// the table they concern.
+#include <limits>
+
+#include "config/case_sections.hpp"
+#include "core/error.hpp"
+
+namespace tumble::config::detail {
+namespace {
+
+// Re-words a geometry validator's error with the case location.
+template <class F>
+void checked_by_geometry(const Section& s, F&& check) {
+  try {
+    check();
+  } catch (const InputError& e) {
+    std::string msg = e.what();
+    const std::string prefix = "geometry: ";
+    if (msg.rfind(prefix, 0) == 0) msg = msg.substr(prefix.size());
+    s.fail(msg);
+  }
+}
+
+void read_vessel(const Section& b, BlenderConfig& bc, const CaseConfig& c) {
+  geometry::ToteParams& t = bc.tote;
+  t.bin_width = b.number("bin_width", t.bin_width, Range::above(0));
+  t.bin_height = b.number("bin_height", t.bin_height, Range::above(0));
+  t.hopper_height = b.number("hopper_height", t.hopper_height, Range::above(0));
+  t.outlet_width = b.number("outlet_width", t.outlet_width, Range::above(0));
+  if (t.outlet_width > t.bin_width)
+    b.fail("outlet_width", "must be <= bin_width (" + format_number(t.bin_width) + " m): the hopper narrows downwards");
+  checked_by_geometry(b, [&] { geometry::validate(t); });
+  bc.axis_offset_deg = b.number("axis_offset_deg", bc.axis_offset_deg, Range::closed(-180, 180));
+  bc.axis_height = b.optional_number("axis_height", Range::open(-t.hopper_height, t.bin_height));
+  bc.rpm = b.number("rpm", bc.rpm, Range::above(0));
+  bc.ramp_time = b.number("ramp_time", bc.ramp_time, Range::at_least(0));
+  bc.revolutions = b.number("revolutions", bc.revolutions, Range::above(0));
+  bc.wall_material = b.required_string("wall_material");
+  bc.wall_material_index = resolve_material(b, "wall_material", c);
+}
+
+void read_baffle(const Section& root, BlenderConfig& bc, const Section& blender) {
+  geometry::BaffleParams& p = bc.baffle;
+  p = geometry::default_baffle_for(bc.tote);
+  const auto s = root.table("baffle");
+  if (s) {
+    bc.baffle_enabled = s->boolean("enabled", true);
+    p.n_blades = static_cast<int>(s->integer("blades", p.n_blades, 1, 64));
+    p.blade_width = s->number("blade_width", p.blade_width, Range::above(0));
+    p.blade_thickness = s->number("blade_thickness", p.blade_thickness, Range::above(0));
+    p.blade_length = s->number("blade_length", p.blade_length, Range::above(0));
+    p.blade_offset = s->number("blade_offset", p.blade_offset);
+    p.shaft_diameter = s->number("shaft_diameter", p.shaft_diameter, Range::above(0));
+    p.shaft_centre.z() = s->number("shaft_height", p.shaft_centre.z(),
+                                   Range::open(-bc.tote.hopper_height, bc.tote.bin_height));
+    p.phase_deg = s->number("phase_deg", p.phase_deg);
+  }
+  // A disabled baffle's keys are still read (and range-checked) so that
+  // switching it on later cannot reveal a typo.
+  if (bc.baffle_enabled) checked_by_geometry(s ? *s : blender, [&] { geometry::validate_fits(p, bc.tote); });
+}
+
+void read_fill(const Section& root, BlenderConfig& bc, const CaseConfig& c) {
+  const auto f = root.table("fill");
+  if (!f) {
+    root.blame_near_miss("fill");
+    throw InputError(root.location_of("blender") +
+                     ": a [blender] case needs a [fill] table (count or fill_fraction, particle_material)");
+  }
+  if (const auto n = f->optional_integer("count", 1, 1000000000)) bc.count = static_cast<long>(*n);
+  bc.fill_fraction = f->optional_number("fill_fraction", Range::open(0, 1));
+  if (bc.count && bc.fill_fraction)
+    f->fail("fill_fraction", "give either count or fill_fraction, not both");
+  if (!bc.count && !bc.fill_fraction) {
+    f->blame_near_miss("count");
+    f->blame_near_miss("fill_fraction");
+    f->fail("missing key 'count' (number of particles) or 'fill_fraction' (of the vessel volume, in (0, 1))");
+  }
+  bc.diameter = f->number("diameter", bc.diameter, Range::above(0));
+  bc.polydispersity = f->number("polydispersity", bc.polydispersity, Range::half_open(0, 0.5));
+  bc.particle_material = f->required_string("particle_material");
+  bc.particle_material_index = resolve_material(*f, "particle_material", c);
+  bc.loading = f->choice("loading", bc.loading, {"axial", "top-bottom", "front-back", "random"});
+  bc.seed = static_cast<unsigned>(f->integer("seed", bc.seed, 0, std::numeric_limits<unsigned>::max()));
+  bc.settle_time = f->number("settle_time", bc.settle_time, Range::at_least(0));
+  bc.settle_energy = f->number("settle_energy", bc.settle_energy, Range::above(0));
+}
+
+void read_analysis(const Section& root, BlenderConfig& bc) {
+  bc.pictures_at = {0.0, 0.5 * bc.revolutions, bc.revolutions};
+  const auto a = root.table("analysis");
+  if (!a) return;
+  bc.analysis_interval = a->number("interval", bc.analysis_interval, Range::above(0));
+  bc.cell_size = a->number("cell_size", bc.cell_size, Range::at_least(0));
+  bc.min_particles = static_cast<int>(a->integer("min_particles", bc.min_particles, 1, 1000000000));
+  if (auto at = a->numbers("pictures_at", Range::closed(0, bc.revolutions))) bc.pictures_at = std::move(*at);
+}
+
+}  // namespace
+
+void read_blender(const Section& root, CaseConfig& c) {
+  const std::optional<Section> b = root.table("blender");
+  BlenderConfig bc;
+  read_vessel(*b, bc, c);
+  read_baffle(root, bc, *b);
+  if (const auto g = root.table("grid")) {
+    bc.grid_spacing = g->number("spacing", bc.grid_spacing, Range::at_least(0));
+    bc.grid_cache = g->string("cache_dir", bc.grid_cache);
+  }
+  read_fill(root, bc, c);
+  read_analysis(root, bc);
+  c.blender = std::move(bc);
+}
+
+}  // namespace tumble::config::detail

@@ -1,0 +1,130 @@
+// config/case_file: the case schema. A case file (docs/case-format.md) is
+// read into plain host structs; names are resolved into indices, ranges are
+// checked and every unknown key is refused, each error naming the file, the
+// line and the key (SPEC.md section 7). Host only, no Kokkos.
+#pragma once
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "contacts/accumulation.hpp"
+#include "core/vec3.hpp"
+#include "geometry/baffle.hpp"
+#include "geometry/tote_blender.hpp"
+#include "integration/model.hpp"
+#include "laws/pair_params.hpp"
+#include "particles/particle_spec.hpp"
+
+namespace tumble::config {
+
+struct MaterialConfig {
+  std::string name;
+  laws::Material m;
+};
+
+// One [contact.*] table. Exactly one of restitution / damping is given;
+// `resolved` holds the constants the contact law uses.
+struct InteractionConfig {
+  double friction = 0;                      // mu_s >= 0
+  double rolling_friction = 0;              // mu_r >= 0, multiplies R
+  std::optional<double> restitution;        // e in [0.01, 1]
+  std::optional<double> damping;            // c_n >= 0
+  std::optional<double> tangential_damping; // c_t >= 0; absent -> c_n
+  laws::Interaction resolved{};             // c_n from e via laws::damping_from_restitution
+};
+
+// Where each value came from, for errors raised after reading (the model
+// builder's time-step and placement checks). Keys: "simulation.time_step",
+// "particle.<i>", "wall.<i>"; values: "file:line: [section] key".
+struct SourceMap {
+  std::string file;
+  std::map<std::string, std::string> where;
+  std::string operator()(const std::string& key) const {
+    const auto it = where.find(key);
+    return it == where.end() ? file : it->second;
+  }
+};
+
+struct BlenderConfig {
+  geometry::ToteParams tote;                // [blender] bin_width, bin_height, hopper_height, outlet_width
+  double axis_offset_deg = 30;              // rotation axis turned about z from the x axis
+  std::optional<double> axis_height;        // body-frame z of the axis; default: half the bin height
+  double rpm = 10;
+  double ramp_time = 0.5;                   // s, linear spin-up from rest
+  double revolutions = 5;
+  std::string wall_material;                // [[material]] name for the vessel and baffle
+  int wall_material_index = 0;              // its index in CaseConfig::materials
+
+  bool baffle_enabled = true;               // [baffle] enabled
+  geometry::BaffleParams baffle;            // defaults: default_baffle_for(tote); validated with validate_fits
+
+  double grid_spacing = 0;                  // [grid] spacing, m; 0 -> half the smallest particle radius
+  std::string grid_cache = ".tumble-cache"; // [grid] cache_dir
+
+  // [fill]
+  std::optional<long> count;                // exactly one of count / fill_fraction
+  std::optional<double> fill_fraction;      // of the free vessel volume, as a loose bed (solid fraction 0.6)
+  double diameter = 0.004;                  // m, mean
+  double polydispersity = 0.0;              // uniform +- this fraction of the diameter, [0, 0.5)
+  std::string particle_material;
+  int particle_material_index = 0;
+  std::string loading = "axial";            // axial | top-bottom | front-back | random
+  unsigned seed = 1;
+  double settle_time = 1.0;                 // s, longest settling with the vessel at rest
+  double settle_energy = 1e-7;              // J per particle: settling ends below this mean kinetic energy
+
+  // [analysis]
+  double analysis_interval = 0.125;         // revolutions between mixing samples
+  double cell_size = 0;                     // m; 0 -> 5 particle diameters
+  int min_particles = 10;
+  std::vector<double> pictures_at;          // revolutions; default {0, revolutions/2, revolutions}
+
+  // [output], blender case only
+  double snapshot_interval = 0.5;           // revolutions
+  double checkpoint_interval = 1.0;         // revolutions
+};
+
+struct CaseConfig {
+  std::string path;  // file it came from
+  std::string text;  // canonical TOML of the case after overrides (for run directories)
+  SourceMap sources;
+
+  // [simulation]
+  std::optional<double> time_step;          // s; "auto" or absent -> nullopt
+  double duration = 0;                      // s, explicit cases
+  Vec3 gravity{0, 0, -9.81};                // m/s2
+  Accumulation accumulation = Accumulation::deterministic;
+  int check_every = 50;                     // steps
+  double characteristic_speed = 2.0;        // m/s, impact speed for the Hertz-time limit of the auto step
+
+  // [neighbour]
+  double skin = 0;                          // m; 0 -> 0.2 x largest radius
+  int reorder_every = 10;
+
+  std::vector<MaterialConfig> materials;    // [[material]]
+  InteractionConfig particle_particle;      // [contact.particle_particle]
+  InteractionConfig particle_wall;          // [contact.particle_wall]
+
+  std::vector<ParticleSpec> particles;      // [[particle]], material = index into materials
+  std::vector<WallInput> walls;             // [[wall]], spec.material = index into materials
+
+  // [output]
+  std::vector<long long> trajectory_ids;    // particle ids (from 0) whose trajectory is written
+  double trajectory_interval = 0;           // s; 0 -> every step
+  bool write_final_state = true;
+
+  std::optional<BlenderConfig> blender;     // [blender] present -> blender case
+
+  bool is_blender() const { return blender.has_value(); }
+  int material_index(const std::string& name) const;  // -1 if unknown
+};
+
+// Reads, applies `overrides` ("dotted.key=value", see CaseDocument) and
+// validates. Throws InputError.
+CaseConfig read_case(const std::string& path, const std::vector<std::string>& overrides = {});
+// The same from text; `name` stands for the file name in messages.
+CaseConfig read_case_text(const std::string& text, const std::string& name,
+                          const std::vector<std::string>& overrides = {});
+
+}  // namespace tumble::config

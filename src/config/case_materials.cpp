@@ -1,0 +1,96 @@
+// [[material]] and [contact.*]: the constants of the contact law (SPEC.md
+// sections 1 and 3). Values are never defaulted here: the study's numbers
+// live in case files.
+#include "config/case_sections.hpp"
+#include "core/error.hpp"
+#include "laws/restitution.hpp"
+
+namespace tumble::config::detail {
+namespace {
+
+std::string known_names(const CaseConfig& c) {
+  std::string list;
+  for (const auto& m : c.materials) list += (list.empty() ? "'" : ", '") + m.name + "'";
+  return list;
+}
+
+InteractionConfig read_interaction(const Section& s) {
+  InteractionConfig in;
+  in.friction = s.required_number("friction", Range::at_least(0));
+  in.rolling_friction = s.required_number("rolling_friction", Range::at_least(0));
+  in.restitution = s.optional_number("restitution", Range::closed(0.01, 1));
+  in.damping = s.optional_number("damping", Range::at_least(0));
+  in.tangential_damping = s.optional_number("tangential_damping", Range::at_least(0));
+  if (in.restitution && in.damping)
+    s.fail("damping", "give either restitution or damping, not both (restitution = " +
+                          format_number(*in.restitution) + " is set too)");
+  if (!in.restitution && !in.damping) {
+    s.blame_near_miss("restitution");
+    s.blame_near_miss("damping");
+    s.fail("missing key 'restitution' (in [0.01, 1]) or 'damping' (normal damping coefficient c_n >= 0)");
+  }
+  // The calibration integrates the contact ODE, so e -> c_n holds for the
+  // force law exactly as the kernels apply it (laws/restitution.hpp).
+  const double c_n = in.damping ? *in.damping : laws::damping_from_restitution(*in.restitution);
+  in.resolved = {in.friction, in.rolling_friction, c_n, in.tangential_damping.value_or(c_n)};
+  return in;
+}
+
+}  // namespace
+
+int resolve_material(const Section& s, std::string_view key, const CaseConfig& c) {
+  const std::string name = s.required_string(key);
+  const int i = c.material_index(name);
+  if (i >= 0) return i;
+  std::set<std::string> names;
+  for (const auto& m : c.materials) names.insert(m.name);
+  const std::string near = closest_spelling(name, names);
+  s.fail(key, "no [[material]] is named '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+                  "; known: " + known_names(c));
+}
+
+void read_materials(const Section& root, CaseConfig& c) {
+  const std::vector<Section> entries = root.tables("material");
+  if (entries.empty()) {
+    root.blame_near_miss("material");
+    throw InputError(root.location_of("material") +
+                     ": no [[material]] table: at least one is required (name, density, youngs_modulus, "
+                     "poisson_ratio)");
+  }
+  for (const Section& s : entries) {
+    MaterialConfig m;
+    m.name = s.required_string("name");
+    m.m.density = s.required_number("density", Range::above(0));
+    m.m.youngs_modulus = s.required_number("youngs_modulus", Range::above(0));
+    m.m.poisson_ratio = s.required_number("poisson_ratio", Range::half_open(0, 0.5));
+    if (c.material_index(m.name) >= 0)
+      s.fail("name", "a [[material]] of this name is already defined; names must be unique");
+    c.materials.push_back(m);
+  }
+}
+
+void read_contacts(const Section& root, CaseConfig& c) {
+  const std::optional<Section> contact = root.table("contact");
+  const auto missing = [&](const char* which, const std::string& why) {
+    if (contact) contact->blame_near_miss(which);
+    root.blame_near_miss("contact");
+    throw InputError((contact ? contact->location_of(which) : root.location_of("contact")) + ": missing table [contact." +
+                     which + "] (friction, rolling_friction, restitution or damping)" + why);
+  };
+  const std::optional<Section> pp = contact ? contact->table("particle_particle") : std::nullopt;
+  if (!pp) missing("particle_particle", "");
+  c.particle_particle = read_interaction(*pp);
+
+  const std::optional<Section> pw = contact ? contact->table("particle_wall") : std::nullopt;
+  if (pw) {
+    c.particle_wall = read_interaction(*pw);
+  } else if (c.is_blender() || !c.walls.empty()) {
+    missing("particle_wall", c.is_blender() ? ": the case has a [blender]" : ": the case has [[wall]] entries");
+  } else {
+    // No walls: no particle-wall contact can occur; the copy keeps the model
+    // complete without inventing numbers.
+    c.particle_wall = c.particle_particle;
+  }
+}
+
+}  // namespace tumble::config::detail

@@ -1,0 +1,22 @@
+// config/model_builder: an explicit case (particles and plane walls listed
+// in the file) turned into a Simulation's Model, with the checks that need
+// the whole case: the time step against the contact times, particles behind
+// a wall, overlapping particles. Host only.
+#pragma once
+#include "config/case_file.hpp"
+#include "integration/model.hpp"
+#include "laws/time_step.hpp"
+
+namespace tumble::config {
+
+// The tightest limits over the case's particle materials (each at its
+// smallest radius) and their contacts with the walls' materials, at
+// [simulation] characteristic_speed.
+laws::TimeStepLimits case_time_step_limits(const CaseConfig& c);
+
+// Throws InputError if c is a blender case, or on an unsafe time step, a
+// particle whose centre is behind a plane wall, or two particles overlapping
+// by more than 1 % of the smaller radius.
+Model build_explicit_model(const CaseConfig& c);
+
+}  // namespace tumble::config

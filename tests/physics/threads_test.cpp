@@ -1,0 +1,67 @@
+// Results do not depend on the number of OpenMP threads. CTest runs the
+// [threads-run] case once with --kokkos-threads=1 and once with 2; each writes
+// the state of a small poured bed after 600 steps; [threads-compare] checks
+// that the deterministic runs agree bitwise and the atomic runs to rounding.
+#include <catch2/catch.hpp>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+
+#include "integration/simulation.hpp"
+#include "support/bed.hpp"
+
+using namespace tumble;
+
+#ifdef KOKKOS_ENABLE_OPENMP
+namespace {
+std::string state_file(const char* mode, int threads) {
+  return std::string(TUMBLE_TEST_TMP) + "/threads_" + mode + "_" + std::to_string(threads) + ".txt";
+}
+
+void write_state(const HostParticles& h, const std::string& path) {
+  std::vector<int> order(h.n);
+  for (int i = 0; i < h.n; ++i) order[h.id[i]] = i;
+  std::ofstream out(path);
+  out << std::hexfloat;
+  for (int i : order) {
+    for (int k = 0; k < 3; ++k) out << h.x[3 * i + k] << " " << h.v[3 * i + k] << " " << h.w[3 * i + k] << " ";
+    out << "\n";
+  }
+}
+
+std::vector<double> read_state(const std::string& path) {
+  std::ifstream in(path);
+  REQUIRE(in.good());
+  std::vector<double> values;
+  std::string token;
+  while (in >> token) values.push_back(std::strtod(token.c_str(), nullptr));
+  return values;
+}
+}  // namespace
+
+TEST_CASE("state after a short pour, written per thread count", "[threads-run]") {
+  std::filesystem::create_directories(TUMBLE_TEST_TMP);
+  const int threads = Kokkos::OpenMP::concurrency();
+  for (auto mode : {Accumulation::deterministic, Accumulation::atomic}) {
+    auto bed = test::poured_box(400, 0.004, 0.03, 3, mode);
+    Simulation<Kokkos::OpenMP> sim(bed.model);
+    sim.run_steps(600);
+    write_state(sim.download(), state_file(mode == Accumulation::atomic ? "atomic" : "deterministic", threads));
+  }
+}
+
+TEST_CASE("results at 1 and 2 OpenMP threads agree: bitwise (deterministic), to rounding (atomic)", "[threads-compare]") {
+  const auto d1 = read_state(state_file("deterministic", 1)), d2 = read_state(state_file("deterministic", 2));
+  REQUIRE(d1.size() == d2.size());
+  REQUIRE(!d1.empty());
+  for (std::size_t i = 0; i < d1.size(); ++i) REQUIRE(d1[i] == d2[i]);
+  const auto a1 = read_state(state_file("atomic", 1)), a2 = read_state(state_file("atomic", 2));
+  REQUIRE(a1.size() == a2.size());
+  // Rounding differences grow in a granular flow (chaotic); 600 steps keep
+  // them far below the particle size and the velocity scale.
+  double worst = 0;
+  for (std::size_t i = 0; i < a1.size(); ++i) worst = std::max(worst, std::fabs(a1[i] - a2[i]));
+  CHECK(worst < 1e-6);
+}
+#endif

@@ -1,0 +1,164 @@
+// Every user error in a case file is an InputError naming the file, the line
+// and the key, and the allowed range (SPEC.md section 7). Line numbers are
+// found from the text, never hard-coded.
+#include <catch2/catch.hpp>
+
+#include "case_test_support.hpp"
+#include "config/case_file.hpp"
+#include "core/error.hpp"
+
+using namespace tumble;
+using namespace tumble::config;
+using namespace tumble::config::testing;
+using Catch::Matchers::Contains;
+
+namespace {
+
+// The message read_case_text gives for `text`, or "" if it reads fine.
+std::string error_of(const std::string& text, const std::vector<std::string>& overrides = {}) {
+  try {
+    read_case_text(text, "bad.toml", overrides);
+  } catch (const InputError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+// bad.toml:<line of snippet>: in the message.
+std::string at(const std::string& text, const std::string& snippet) { return "bad.toml" + line_tag(text, snippet); }
+
+}  // namespace
+
+TEST_CASE("an unknown key names its line, its table and the nearest known key", "[config][unit]") {
+  const std::string text = replaced(two_spheres, "friction = 0.3", "frction = 0.3");
+  const std::string msg = error_of(text);
+  CHECK_THAT(msg, Contains(at(text, "frction") + " unknown key 'frction' in [contact.particle_particle] "
+                                                 "(did you mean 'friction'?)"));
+}
+
+TEST_CASE("an unknown key that is no typo is listed with the known keys", "[config][unit]") {
+  const std::string text = replaced(two_spheres, "duration = 1e-3", "duration = 1e-3\ncolour = \"red\"");
+  CHECK_THAT(error_of(text), Contains(at(text, "colour") + " unknown key 'colour' in [simulation] (known here: "));
+  CHECK_THAT(error_of(text), Contains("time_step"));
+}
+
+TEST_CASE("an unknown table is refused with its line", "[config][unit]") {
+  const std::string text = two_spheres + "\n[simulaton.extra]\nx = 1\n";
+  CHECK_THAT(error_of(text), Contains(at(text, "[simulaton.extra]") + " unknown table [simulaton] (did you mean 'simulation'?)"));
+  const std::string t2 = two_spheres + "\n[[particles]]\nradius = 1\n";
+  CHECK_THAT(error_of(t2), Contains(at(t2, "[[particles]]") + " unknown table [[particles]] (did you mean 'particle'?)"));
+  const std::string t3 = replaced(two_spheres, "[output]", "[output.extra]");
+  CHECK_THAT(error_of(t3), Contains(at(t3, "[output.extra]") + " unknown table [output.extra]"));
+}
+
+TEST_CASE("a value of the wrong type names the entry, the key and both types", "[config][unit]") {
+  const std::string text = replaced(two_spheres, "radius = 0.01\nmaterial = \"glass\"\nspecies = 1",
+                                    "radius = \"big\"\nmaterial = \"glass\"\nspecies = 1");
+  CHECK_THAT(error_of(text), Contains(at(text, "\"big\"") + " [[particle]] #1 radius: expected a number, got a string"));
+  const std::string t2 = replaced(two_spheres, "velocity = [10, 0, 0]", "velocity = [10, 0]");
+  CHECK_THAT(error_of(t2), Contains(at(t2, "[10, 0]") + " [[particle]] #0 velocity = [ 10, 0 ]: expected 3 numbers"));
+  const std::string t3 = replaced(two_spheres, "species = 1", "species = 1.0");
+  CHECK_THAT(error_of(t3), Contains(at(t3, "species = 1.0") + " [[particle]] #1 species: expected an integer, got a float"));
+}
+
+TEST_CASE("a negative radius is refused with the allowed range", "[config][unit]") {
+  const std::string text = replaced(two_spheres, "radius = 0.01", "radius = -0.01");
+  CHECK_THAT(error_of(text), Contains(at(text, "-0.01\n") + " [[particle]] #0 radius = -0.01: must be > 0"));
+}
+
+TEST_CASE("a negative friction coefficient is refused with the allowed range", "[config][unit]") {
+  const std::string text = replaced(two_spheres, "friction = 0.3", "friction = -0.3");
+  CHECK_THAT(error_of(text), Contains(at(text, "friction = -0.3") +
+                                      " [contact.particle_particle] friction = -0.3: must be >= 0"));
+}
+
+TEST_CASE("a restitution outside [0.01, 1] is refused", "[config][unit]") {
+  const std::string text = replaced(two_spheres, "restitution = 0.9", "restitution = 1.2");
+  CHECK_THAT(error_of(text), Contains(at(text, "1.2") +
+                                      " [contact.particle_particle] restitution = 1.2: must be in [0.01, 1]"));
+}
+
+TEST_CASE("restitution and damping together are refused, and one of them is required", "[config][unit]") {
+  const std::string text = replaced(two_spheres, "restitution = 0.9", "restitution = 0.9\ndamping = 0.2");
+  CHECK_THAT(error_of(text), Contains(at(text, "damping") +
+                                      " [contact.particle_particle] damping = 0.2: give either restitution or damping"));
+  const std::string t2 = replaced(two_spheres, "restitution = 0.9", "");
+  CHECK_THAT(error_of(t2), Contains(at(t2, "[contact.particle_particle]") +
+                                    " [contact.particle_particle]: missing key 'restitution'"));
+}
+
+TEST_CASE("a poisson ratio of 0.5 or more is refused", "[config][unit]") {
+  const std::string text = replaced(two_spheres, "poisson_ratio = 0.2", "poisson_ratio = 0.5");
+  CHECK_THAT(error_of(text), Contains(at(text, "poisson_ratio") + " [[material]] #0 poisson_ratio = 0.5: must be in [0, 0.5)"));
+}
+
+TEST_CASE("an unknown material name lists the known ones", "[config][unit]") {
+  const std::string text = replaced(two_spheres, "material = \"glass\"\nspecies", "material = \"glas\"\nspecies");
+  CHECK_THAT(error_of(text), Contains(at(text, "\"glas\"") + " [[particle]] #1 material = \"glas\": no [[material]] is "
+                                                             "named 'glas' (did you mean 'glass'?); known: 'glass'"));
+}
+
+TEST_CASE("a missing required key names the table and its line", "[config][unit]") {
+  const std::string text = replaced(two_spheres, "radius = 0.01\nmaterial = \"glass\"\nspecies", "material = \"glass\"\nspecies");
+  CHECK_THAT(error_of(text), Contains(at(text, "[[particle]]\nposition = [0.0101") +
+                                      " [[particle]] #1: missing key 'radius' (a number that must be > 0)"));
+}
+
+TEST_CASE("cases without materials or without particles are refused", "[config][unit]") {
+  const std::string no_particles = two_spheres.substr(0, two_spheres.find("[[particle]]"));
+  CHECK_THAT(error_of(no_particles), Contains("bad.toml: the case has neither [[particle]] entries nor a [blender]"));
+  const std::string t2 = replaced(two_spheres, "[[material]]", "[[materials]]");
+  CHECK_THAT(error_of(t2), Contains(at(t2, "[[materials]]") + " unknown table [[materials]] (did you mean 'material'?)"));
+}
+
+TEST_CASE("a plane wall needs a material and a non-zero normal", "[config][unit]") {
+  const std::string wall = "\n[contact.particle_wall]\nfriction = 0.5\nrolling_friction = 0\nrestitution = 0.5\n"
+                           "\n[[wall]]\ntype = \"plane\"\npoint = [0, 0, -1]\nnormal = [0, 0, 0]\nmaterial = \"glass\"\n";
+  const std::string text = two_spheres + wall;
+  CHECK_THAT(error_of(text), Contains(at(text, "[0, 0, 0]") + " [[wall]] #0 normal = [ 0, 0, 0 ]: must not be the zero vector"));
+  const std::string t2 = replaced(text, "material = \"glass\"\n", "");
+  t2.find("[[wall]]");
+  CHECK_THAT(error_of(replaced(t2, "[0, 0, 0]", "[0, 0, 1]")), Contains(" [[wall]] #0: missing key 'material'"));
+  const std::string t3 = replaced(text, "[contact.particle_wall]", "[contact.not_walls]");
+  CHECK_THAT(error_of(replaced(t3, "[0, 0, 0]", "[0, 0, 1]")), Contains("unknown table [contact.not_walls]"));
+}
+
+TEST_CASE("a missing file and a TOML syntax error are reported with file, line and column", "[config][unit]") {
+  CHECK_THROWS_WITH(read_case(std::string(TUMBLE_TEST_TMP) + "/config/none.toml"), Contains("none.toml: missing file"));
+  const std::string path = write_case("syntax.toml", replaced(two_spheres, "[contact.particle_particle]", "[contact.particle_particle"));
+  CHECK_THROWS_WITH(read_case(path), Contains(path + line_tag(replaced(two_spheres, "[contact.particle_particle]", "[contact.particle_particle"), "[contact.particle_particle")) &&
+                                         Contains("TOML syntax error"));
+  const std::string dup = replaced(two_spheres, "duration = 1e-3", "duration = 1e-3\nduration = 2e-3");
+  CHECK_THAT(error_of(dup), Contains(at(dup, "duration = 2e-3")) && Contains("TOML syntax error"));
+}
+
+TEST_CASE("keys of the other kind of case are refused with the reason", "[config][unit]") {
+  const std::string t1 = two_spheres + "\n[fill]\ncount = 3\n";
+  CHECK_THAT(error_of(t1), Contains(at(t1, "count = 3") + " [fill] belongs to a blender case"));
+  const std::string t2 = small_blender + "\n[[particle]]\nradius = 1\n";
+  CHECK_THAT(error_of(t2), Contains(at(t2, "[[particle]]") + " [[particle]] belongs to an explicit case"));
+  const std::string t3 = small_blender + "\n[simulation]\nduration = 2\n";
+  CHECK_THAT(error_of(t3), Contains(at(t3, "duration = 2") + " [simulation] duration = 2: a blender case runs for"));
+  const std::string t4 = two_spheres + "snapshot_interval = 1\n";
+  CHECK_THAT(error_of(t4), Contains(at(t4, "snapshot_interval") + " [output] snapshot_interval = 1: counts revolutions"));
+}
+
+TEST_CASE("blender case errors name the table, the key and the line", "[config][unit]") {
+  const std::string t1 = replaced(small_blender, "[fill]", "[baffle]\nblade_length = 0.3\n\n[fill]");
+  CHECK_THAT(error_of(t1), Contains(at(t1, "[baffle]") + " [baffle]: baffle.blade_length (0.3") &&
+                               Contains("longer than the bin"));
+  const std::string t2 = replaced(small_blender, "count = 1000", "count = 1000\nfill_fraction = 0.5");
+  CHECK_THAT(error_of(t2), Contains(at(t2, "fill_fraction") + " [fill] fill_fraction = 0.5: give either count or fill_fraction"));
+  const std::string t3 = replaced(small_blender, "count = 1000\n", "");
+  CHECK_THAT(error_of(t3), Contains(at(t3, "[fill]") + " [fill]: missing key 'count'"));
+  const std::string t4 = replaced(small_blender, "[blender]\n", "[blender]\noutlet_width = 0.3\n");
+  CHECK_THAT(error_of(t4), Contains(at(t4, "outlet_width") + " [blender] outlet_width = 0.3: must be <= bin_width"));
+  const std::string t5 = replaced(small_blender, "count = 1000", "count = 1000\nloading = \"left-right\"");
+  CHECK_THAT(error_of(t5), Contains(at(t5, "left-right") + " [fill] loading = \"left-right\": must be one of \"axial\", "
+                                                           "\"top-bottom\", \"front-back\", \"random\""));
+  const std::string t6 = replaced(small_blender, "[fill]", "[analysis]\npictures_at = [0, 6]\n\n[fill]");
+  CHECK_THAT(error_of(t6), Contains(at(t6, "pictures_at") + " [analysis] pictures_at = [ 0, 6 ]: entry 1 (6) must be in [0, 5]"));
+  const std::string t7 = replaced(small_blender, "[contact.particle_wall]", "[contact.particle_walls]");
+  CHECK_THAT(error_of(t7), Contains(at(t7, "[contact.particle_walls]") + " unknown table [contact.particle_walls] "
+                                                                         "(did you mean 'particle_wall'?)"));
+}
