@@ -10,9 +10,11 @@ target_include_directories(tumble_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tumble_host PUBLIC Eigen3::Eigen tomlplusplus::tomlplusplus
                       PNG::PNG OpenMP::OpenMP_CXX ${HDF5_C_LIBRARIES})
 target_include_directories(tumble_host PUBLIC ${HDF5_C_INCLUDE_DIRS})
-target_compile_definitions(tumble_host PUBLIC ${HDF5_C_DEFINITIONS}
-  TUMBLE_VERSION="${PROJECT_VERSION}"
-  TUMBLE_GNUPLOT="${TUMBLE_GNUPLOT}")
+target_compile_definitions(tumble_host PUBLIC ${HDF5_C_DEFINITIONS})
+# Build facts as a generated header: string macros on the command line do not
+# survive nvcc_wrapper's quoting in a CUDA build.
+configure_file(${CMAKE_SOURCE_DIR}/cmake/build_config.hpp.in ${TUMBLE_GENERATED_DIR}/tumble/build_config.hpp @ONLY)
+target_include_directories(tumble_host PUBLIC ${TUMBLE_GENERATED_DIR})
 target_compile_options(tumble_host PRIVATE -Wall -Wextra)
 
 add_library(tumble_engine STATIC)

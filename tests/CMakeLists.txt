@@ -6,7 +6,7 @@ target_link_libraries(tumble_tests PRIVATE tumble_engine Catch2::Catch2)
 target_compile_definitions(tumble_tests PRIVATE
   TUMBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
   TUMBLE_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
-foreach(part unit physics geometry analysis io)
+foreach(part unit physics geometry blender analysis io)
   add_subdirectory(${part})
 endforeach()
 

@@ -1,3 +1,4 @@
+#include "tumble/build_config.hpp"
 #include "analysis/gnuplot_runner.hpp"
 
 #include <fcntl.h>

@@ -5,6 +5,7 @@
 #include <sstream>
 #include <thread>
 
+#include "tumble/build_config.hpp"
 #include "app/commands.hpp"
 #include "core/backend.hpp"
 

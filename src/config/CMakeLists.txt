@@ -2,6 +2,7 @@
 # explicit cases, into an integration::Model. Host only; every user error is
 # an InputError naming the file, the line and the key.
 set(config_sources
+  toml_text.cpp
   case_reader.cpp
   case_overrides.cpp
   unknown_keys.cpp

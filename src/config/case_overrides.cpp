@@ -5,6 +5,7 @@
 #include <cctype>
 
 #include "config/case_reader.hpp"
+#include "config/toml_text.hpp"
 #include "core/error.hpp"
 
 namespace tumble::config {
@@ -43,26 +44,6 @@ bool is_index(const std::string& s) {
   return true;
 }
 
-// A TOML basic string holding `s` verbatim.
-std::string quoted(const std::string& s) {
-  static const char* hex = "0123456789ABCDEF";
-  std::string out = "\"";
-  for (char ch : s) {
-    const auto c = static_cast<unsigned char>(ch);
-    if (c == '"' || c == '\\') {
-      out += '\\';
-      out += ch;
-    } else if (c < 0x20 || c == 0x7f) {
-      out += "\\u00";
-      out += hex[c >> 4];
-      out += hex[c & 15];
-    } else {
-      out += ch;
-    }
-  }
-  return out + "\"";
-}
-
 // The value as a TOML value if it is one ("1e-5", "[0, 0, -1.62]", "true"),
 // else as a bare string ("atomic" without quotes).
 toml::table parse_value(const std::string& value, const std::string& origin) {
@@ -72,7 +53,7 @@ toml::table parse_value(const std::string& value, const std::string& origin) {
   } catch (const toml::parse_error&) {
   }
   try {
-    return toml::parse("v = " + quoted(value), origin);
+    return toml::parse("v = " + toml_quoted(value), origin);
   } catch (const toml::parse_error& e) {
     throw InputError(origin + ": the value is neither TOML nor a plain string (" + std::string(e.description()) + ")");
   }

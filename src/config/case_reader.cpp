@@ -7,6 +7,7 @@
 #include <limits>
 #include <sstream>
 
+#include "config/toml_text.hpp"
 #include "core/error.hpp"
 
 namespace tumble::config {
@@ -28,14 +29,10 @@ std::string type_phrase(const toml::node& n) {
   }
 }
 
-// The value as TOML spells it, kept to one short line for messages.
+// The value as a case file would spell it, kept to one short line.
 std::string value_text(const toml::node& n) {
   if (n.is_table()) return "{...}";
-  std::ostringstream os;
-  n.visit([&](const auto& x) { os << x; });
-  std::string s = os.str();
-  for (char& c : s)
-    if (c == '\n') c = ' ';
+  std::string s = toml_value(n);
   if (s.size() > 60) s = s.substr(0, 57) + "...";
   return s;
 }
@@ -95,9 +92,7 @@ CaseDocument::CaseDocument(const std::string& text, const std::string& name) : n
 Section CaseDocument::root() { return Section(*this, root_, ""); }
 
 std::string CaseDocument::canonical_text() const {
-  std::ostringstream os;
-  os << root_ << "\n";
-  return os.str();
+  return toml_document(root_);
 }
 
 std::string CaseDocument::location(const toml::node& n) const {
@@ -205,7 +200,7 @@ double Section::checked_number(std::string_view key, const toml::node& n, const 
     v = f->get();
   else
     wrong_type(key, n, "a number");
-  if (!std::isfinite(v)) fail(key, r.lo || r.hi ? "must be a finite number and " + r.describe().substr(5)
+  if (!std::isfinite(v)) fail(key, r.lo || r.hi ? "must be a finite number " + r.describe().substr(8)
                                                 : "must be a finite number");
   if (!r.contains(v)) fail(key, r.describe());
   return v;

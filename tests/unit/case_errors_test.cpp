@@ -56,7 +56,7 @@ TEST_CASE("a value of the wrong type names the entry, the key and both types", "
                                     "radius = \"big\"\nmaterial = \"glass\"\nspecies = 1");
   CHECK_THAT(error_of(text), Contains(at(text, "\"big\"") + " [[particle]] #1 radius: expected a number, got a string"));
   const std::string t2 = replaced(two_spheres, "velocity = [10, 0, 0]", "velocity = [10, 0]");
-  CHECK_THAT(error_of(t2), Contains(at(t2, "[10, 0]") + " [[particle]] #0 velocity = [ 10, 0 ]: expected 3 numbers"));
+  CHECK_THAT(error_of(t2), Contains(at(t2, "[10, 0]") + " [[particle]] #0 velocity = [10, 0]: expected 3 numbers"));
   const std::string t3 = replaced(two_spheres, "species = 1", "species = 1.0");
   CHECK_THAT(error_of(t3), Contains(at(t3, "species = 1.0") + " [[particle]] #1 species: expected an integer, got a float"));
 }
@@ -115,12 +115,13 @@ TEST_CASE("a plane wall needs a material and a non-zero normal", "[config][unit]
   const std::string wall = "\n[contact.particle_wall]\nfriction = 0.5\nrolling_friction = 0\nrestitution = 0.5\n"
                            "\n[[wall]]\ntype = \"plane\"\npoint = [0, 0, -1]\nnormal = [0, 0, 0]\nmaterial = \"glass\"\n";
   const std::string text = two_spheres + wall;
-  CHECK_THAT(error_of(text), Contains(at(text, "[0, 0, 0]") + " [[wall]] #0 normal = [ 0, 0, 0 ]: must not be the zero vector"));
-  const std::string t2 = replaced(text, "material = \"glass\"\n", "");
-  t2.find("[[wall]]");
-  CHECK_THAT(error_of(replaced(t2, "[0, 0, 0]", "[0, 0, 1]")), Contains(" [[wall]] #0: missing key 'material'"));
-  const std::string t3 = replaced(text, "[contact.particle_wall]", "[contact.not_walls]");
-  CHECK_THAT(error_of(replaced(t3, "[0, 0, 0]", "[0, 0, 1]")), Contains("unknown table [contact.not_walls]"));
+  CHECK_THAT(error_of(text), Contains(at(text, "normal = [0, 0, 0]") + " [[wall]] #0 normal = [0, 0, 0]: must not be the zero vector"));
+  const std::string good = replaced(text, "normal = [0, 0, 0]", "normal = [0, 0, 1]");
+  const std::string t2 = two_spheres + replaced(good.substr(two_spheres.size()), "material = \"glass\"\n", "");
+  CHECK_THAT(error_of(t2), Contains(at(t2, "[[wall]]") + " [[wall]] #0: missing key 'material'"));
+  const std::string t3 = replaced(good, "[contact.particle_wall]", "[contact.not_walls]");
+  CHECK_THAT(error_of(t3), Contains(at(t3, "[contact.particle_particle]") + " missing table [contact.particle_wall]") &&
+                               Contains("the case has [[wall]] entries"));
 }
 
 TEST_CASE("a missing file and a TOML syntax error are reported with file, line and column", "[config][unit]") {
@@ -134,7 +135,7 @@ TEST_CASE("a missing file and a TOML syntax error are reported with file, line a
 
 TEST_CASE("keys of the other kind of case are refused with the reason", "[config][unit]") {
   const std::string t1 = two_spheres + "\n[fill]\ncount = 3\n";
-  CHECK_THAT(error_of(t1), Contains(at(t1, "count = 3") + " [fill] belongs to a blender case"));
+  CHECK_THAT(error_of(t1), Contains(at(t1, "[fill]") + " [fill] belongs to a blender case"));
   const std::string t2 = small_blender + "\n[[particle]]\nradius = 1\n";
   CHECK_THAT(error_of(t2), Contains(at(t2, "[[particle]]") + " [[particle]] belongs to an explicit case"));
   const std::string t3 = small_blender + "\n[simulation]\nduration = 2\n";
@@ -157,7 +158,7 @@ TEST_CASE("blender case errors name the table, the key and the line", "[config][
   CHECK_THAT(error_of(t5), Contains(at(t5, "left-right") + " [fill] loading = \"left-right\": must be one of \"axial\", "
                                                            "\"top-bottom\", \"front-back\", \"random\""));
   const std::string t6 = replaced(small_blender, "[fill]", "[analysis]\npictures_at = [0, 6]\n\n[fill]");
-  CHECK_THAT(error_of(t6), Contains(at(t6, "pictures_at") + " [analysis] pictures_at = [ 0, 6 ]: entry 1 (6) must be in [0, 5]"));
+  CHECK_THAT(error_of(t6), Contains(at(t6, "pictures_at") + " [analysis] pictures_at = [0, 6]: entry 1 (6) must be in [0, 5]"));
   const std::string t7 = replaced(small_blender, "[contact.particle_wall]", "[contact.particle_walls]");
   CHECK_THAT(error_of(t7), Contains(at(t7, "[contact.particle_walls]") + " unknown table [contact.particle_walls] "
                                                                          "(did you mean 'particle_wall'?)"));

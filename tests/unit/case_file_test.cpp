@@ -143,13 +143,13 @@ TEST_CASE("a blender case gets the assumed vessel, the study's baffle and the do
 }
 
 TEST_CASE("a blender case reads its vessel, baffle, fill and analysis keys", "[config][unit]") {
-  const std::string text = replaced(replaced(small_blender, "[blender]\n",
-                                             "[blender]\nbin_width = 0.3\naxis_offset_deg = 0\nrpm = 14\nrevolutions = 8\n"
+  const std::string text = replaced(replaced(small_blender, "[fill]\n",
                                              "\n[baffle]\nblades = 4\nblade_length = 0.24\nphase_deg = 10\n"
                                              "\n[grid]\nspacing = 0.001\ncache_dir = \"/tmp/c\"\n"
-                                             "\n[analysis]\ninterval = 0.25\npictures_at = [0, 8]\n\n"),
+                                             "\n[analysis]\ninterval = 0.25\npictures_at = [0, 8]\n\n[fill]\n"),
                                     "count = 1000", "fill_fraction = 0.5\nloading = \"top-bottom\"\npolydispersity = 0.1\nseed = 7");
-  const CaseConfig c = read_case_text(text, "b.toml");
+  const CaseConfig c = read_case_text(text, "b.toml", {"blender.bin_width=0.3", "blender.axis_offset_deg=0",
+                                                      "blender.rpm=14", "blender.revolutions=8"});
   const BlenderConfig& b = *c.blender;
   CHECK(b.tote.bin_width == 0.3);
   CHECK(b.axis_offset_deg == 0.0);

@@ -34,14 +34,13 @@ TEST_CASE("overrides replace values, create absent keys and reach array entries"
   CHECK(c.particles[1].radius == 0.005);
   CHECK(c.particles[0].species == 1);
   CHECK(c.skin == 0.001);  // [neighbour] did not exist in the file
-  CHECK_THAT(c.text, Contains("time_step = 2e-07") || Contains("time_step = 2.0e-07") || Contains("time_step = 2e-7"));
-  CHECK_THAT(c.text, Contains("accumulation = 'atomic'") || Contains("accumulation = \"atomic\""));
+  CHECK_THAT(c.text, Contains("time_step = 2e-07\n") && Contains("accumulation = \"atomic\"\n") &&
+                         Contains("[neighbour]\nskin = 0.001\n"));
 }
 
 TEST_CASE("a value that reads as a string and is needed as a number is refused naming the override", "[config][unit]") {
   CHECK_THAT(error_of({"simulation.time_step=abc"}),
-             Contains("--set simulation.time_step=abc: [simulation] time_step = 'abc': expected a number or \"auto\"") ||
-                 Contains("--set simulation.time_step=abc: [simulation] time_step = \"abc\": expected a number or \"auto\""));
+             Contains("--set simulation.time_step=abc: [simulation] time_step = \"abc\": expected a number or \"auto\""));
   CHECK_THAT(error_of({"particle.0.radius=-1"}), Contains("--set particle.0.radius=-1: [[particle]] #0 radius = -1: must be > 0"));
 }
 

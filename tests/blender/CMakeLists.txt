@@ -1,0 +1,1 @@
+target_sources(tumble_tests PRIVATE rotating_blender_test.cpp)
