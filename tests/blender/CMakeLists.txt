@@ -1,1 +1,1 @@
-target_sources(tumble_tests PRIVATE rotating_blender_test.cpp)
+target_sources(tumble_tests PRIVATE rotating_blender_test.cpp grid_wall_test.cpp symmetry_test.cpp)

@@ -1,0 +1,231 @@
+#!/usr/bin/env python3
+"""cli_blender_outputs: every file a blender run promises, read back
+independently.
+
+Runs the tiny blender case (tests/cli/cases/tiny_blender.toml: 300 beads,
+0.5 revolutions, samples and snapshots every 1/8, pictures at 0 and 0.5) and
+proves that the run directory holds, complete and consistent:
+
+- case.toml: the resolved case (TOML, the --set override applied), the same
+  text as the checkpoints' 'case' attribute;
+- mixing.csv: the documented header, one row at each of 0, 1/8, ..., 1/2
+  revolutions, times increasing, every index 'ok'; and its lacey and
+  axial_lacey values are those a Python implementation of the documented
+  definition (mixing_indices.hpp) computes from the snapshot of that
+  revolution, to 1e-9;
+- rates.csv: rows full, axial, radial;
+- mixing.png (when gnuplot is installed), pictures/{radial,axial}_rev00.000
+  and _rev00.500 .png: PNG files;
+- snapshots/particles.xdmf and particles_00000k.h5, k = 0..4: opened with
+  h5py, every frame has the case's particle count, the documented datasets,
+  shapes and dtypes; species only 0/1, half and half, constant per id over
+  the run; id a permutation of 0..n-1; time and revolutions attributes
+  increasing and equal to the mixing.csv row of the same frame; revolutions
+  agreeing with the rotation schedule at the frame's time (within the one
+  step by which the run may pass a target); position_body is position
+  turned back by that angle about the rotation axis (1e-9 m); the XDMF is a
+  temporal collection whose Time values are the frames' times and whose
+  DataItems name existing datasets of the stated shape;
+- settled.h5 (phase 'settled') and checkpoint.h5 (phase 'rotating', at the
+  time of the last sample) with the documented arrays; DONE;
+- no temporary (*.tmp-*, *.partial) left anywhere.
+"""
+import glob
+import math
+import os
+import shutil
+import tomllib
+import xml.etree.ElementTree as ET
+
+import clitest as T
+
+h5py, np = T.import_h5py()
+ctx = T.Context()
+with open(T.TINY_BLENDER, "rb") as f:
+    case = tomllib.load(f)
+n_expected = int(case["fill"]["count"])
+revs = float(case["blender"]["revolutions"])
+interval = float(case["analysis"]["interval"])
+snap_interval = float(case["output"]["snapshot_interval"])
+cell = float(case["analysis"]["cell_size"])
+min_particles = int(case["analysis"]["min_particles"])
+rpm = float(case["blender"]["rpm"])
+ramp = float(case["blender"]["ramp_time"])
+axis, centre, origin = T.analysis_geometry(case)
+
+run = ctx.path("run")
+stdout, stderr = ctx.run_blender(run)
+
+# ---------------------------------------------------------------- files
+for name in ("case.toml", "mixing.csv", "rates.csv", "settled.h5", "checkpoint.h5", "DONE",
+             "snapshots/particles.xdmf"):
+    T.check(os.path.isfile(os.path.join(run, name)), f"{name} written")
+leftovers = [os.path.relpath(p, run) for p in glob.glob(os.path.join(run, "**", "*"), recursive=True)
+             if ".tmp-" in os.path.basename(p) or p.endswith(".partial")]
+T.check(not leftovers, f"no temporaries left ({leftovers})")
+T.check(open(os.path.join(run, "DONE")).read().startswith("finished at t = "), "DONE says when the run finished")
+
+with open(os.path.join(run, "case.toml"), "rb") as f:
+    saved_case = tomllib.load(f)
+T.check(saved_case["fill"]["count"] == n_expected, "case.toml is the case (fill.count)")
+T.check(saved_case["grid"]["cache_dir"] == ctx.grid_cache, "case.toml holds the --set override of grid.cache_dir")
+
+if shutil.which("gnuplot"):
+    T.check(T.is_png(os.path.join(run, "mixing.png")), "mixing.png is a PNG (gnuplot is installed)")
+else:
+    print("note: gnuplot not installed; mixing.png not required")
+pictures = sorted(os.listdir(os.path.join(run, "pictures")))
+want_pictures = sorted(f"{k}_rev{r:06.3f}.png" for k in ("radial", "axial") for r in case["analysis"]["pictures_at"])
+T.check(pictures == want_pictures, f"pictures/ holds {pictures}, expected {want_pictures}")
+for p in pictures:
+    T.check(T.is_png(os.path.join(run, "pictures", p)), f"pictures/{p} is a PNG")
+
+# ---------------------------------------------------------------- mixing.csv
+header, rows = T.read_csv(os.path.join(run, "mixing.csv"))
+fields = ["cells_used", "cells_skipped", "n_mean", "variance", "p", "cell_size", "status"]
+want_header = ["revolutions", "time_s"] + [f"{pre}{f}" for pre in ("", "axial_", "radial_") for f in ("lacey", "rsd")] + \
+              [f"{pre}{f}" for f in fields for pre in ("", "axial_", "radial_")]
+T.check(header == want_header, f"mixing.csv header {header}")
+mix = {name: [r[i] for r in rows] for i, name in enumerate(header)}
+mix_revs = [float(v) for v in mix.get("revolutions", [])]
+want_revs = [k * interval for k in range(int(round(revs / interval)) + 1)]
+T.check(mix_revs == want_revs, f"mixing.csv rows at revolutions {mix_revs}, expected {want_revs}")
+mix_times = [float(v) for v in mix.get("time_s", [])]
+T.check(all(b > a for a, b in zip(mix_times, mix_times[1:])), "mixing.csv times increase")
+for pre in ("", "axial_", "radial_"):
+    T.check(all(s == "ok" for s in mix.get(pre + "status", ["missing"])), f"mixing.csv {pre}status all ok")
+
+rheader, rrows = T.read_csv(os.path.join(run, "rates.csv"))
+T.check(rheader == ["index", "k", "m0", "rms_residual", "points", "ok", "message"], f"rates.csv header {rheader}")
+T.check([r[0] for r in rrows] == ["full", "axial", "radial"], "rates.csv rows full, axial, radial")
+
+
+# ---------------------------------------------------------------- snapshots
+def rotation(angle):
+    """Rodrigues: turns vectors by angle about the rotation axis."""
+    k = np.array([[0, -axis[2], axis[1]], [axis[2], 0, -axis[0]], [-axis[1], axis[0], 0]])
+    return np.eye(3) + math.sin(angle) * k + (1 - math.cos(angle)) * (k @ k)
+
+
+omega = rpm * 2 * math.pi / 60
+with h5py.File(os.path.join(run, "checkpoint.h5"), "r") as f:
+    rotation_start = float(f.attrs["rotation_start"])
+
+
+def schedule_revolutions(t):
+    s = t - rotation_start
+    if s <= 0:
+        return 0.0
+    angle = 0.5 * omega * s * s / ramp if s < ramp else 0.5 * omega * ramp + omega * (s - ramp)
+    return angle / (2 * math.pi)
+
+
+fields3 = ("position", "position_body", "velocity", "angular_velocity")
+frames = sorted(glob.glob(os.path.join(run, "snapshots", "particles_*.h5")))
+want_frames = int(round(revs / snap_interval)) + 1
+T.check([os.path.basename(p) for p in frames] == [f"particles_{k:06d}.h5" for k in range(want_frames)],
+        f"{len(frames)} snapshot frames particles_000000.h5 ... (expected {want_frames})")
+times, frame_revs, species_by_id, sign = [], [], None, None
+for k, path in enumerate(frames):
+    name = os.path.basename(path)
+    with h5py.File(path, "r") as f:
+        T.check(set(f.keys()) == set(fields3) | {"radius", "species", "id"}, f"{name}: datasets {sorted(f.keys())}")
+        n = int(f.attrs["n"])
+        T.check(n == n_expected, f"{name}: n = {n} is the case's count {n_expected}")
+        T.check(T.attr_text(f.attrs["format"]) == "tumble snapshot 1", f"{name}: format attribute")
+        for d in fields3:
+            T.check(f[d].shape == (n, 3) and f[d].dtype == np.float64, f"{name}: {d} is ({n}, 3) float64")
+        T.check(f["radius"].shape == (n,) and f["radius"].dtype == np.float64, f"{name}: radius is ({n},) float64")
+        T.check(f["species"].shape == (n,) and f["species"].dtype == np.int32, f"{name}: species is ({n},) int32")
+        T.check(f["id"].shape == (n,) and f["id"].dtype == np.int64, f"{name}: id is ({n},) int64")
+        sp, ids = f["species"][()], f["id"][()]
+        x, xb = f["position"][()], f["position_body"][()]
+        T.check(np.all(np.isfinite(x)) and np.all(np.isfinite(f["velocity"][()])), f"{name}: finite state")
+        T.check(np.array_equal(np.sort(ids), np.arange(n)), f"{name}: id is a permutation of 0..{n - 1}")
+        T.check(set(np.unique(sp).tolist()) <= {0, 1}, f"{name}: species only 0 and 1")
+        ones = int(np.count_nonzero(sp == 1))
+        T.check(abs(ones - n / 2) <= 1, f"{name}: {ones} of {n} particles are species 1 (half)")
+        T.check(np.allclose(f["radius"][()], 0.5 * float(case["fill"]["diameter"]), rtol=0, atol=1e-15),
+                f"{name}: radius is half the fill diameter")
+        by_id = np.empty(n, dtype=np.int32)
+        by_id[ids] = sp
+        if species_by_id is None:
+            species_by_id = by_id
+        else:
+            T.check(np.array_equal(by_id, species_by_id), f"{name}: every particle keeps its species")
+        t, r = float(f.attrs["time"]), float(f.attrs["revolutions"])
+        step = int(f.attrs["step"])
+        times.append(t)
+        frame_revs.append(r)
+        T.check(r == k * snap_interval, f"{name}: revolutions {r} is {k} x {snap_interval}")
+        if k < len(mix_revs) and r in mix_revs:
+            row = mix_revs.index(r)
+            T.check(t == mix_times[row], f"{name}: time {t!r} equals mixing.csv's at revolution {r}")
+            m3, used3, _ = T.lacey(np.floor((xb - origin) / cell).astype(np.int64), sp, min_particles)
+            ma, useda, _ = T.lacey(np.floor(((xb - centre) @ axis) / cell).astype(np.int64)[:, None], sp, min_particles)
+            got3, gota = float(mix["lacey"][row]), float(mix["axial_lacey"][row])
+            T.check(abs(m3 - got3) <= 1e-9 and used3 == int(mix["cells_used"][row]),
+                    f"{name}: Lacey (3-D) from the snapshot {m3:.12g} ({used3} cells) = mixing.csv {got3:.12g}")
+            T.check(abs(ma - gota) <= 1e-9 and useda == int(mix["axial_cells_used"][row]),
+                    f"{name}: axial Lacey from the snapshot {ma:.12g} ({useda} cells) = mixing.csv {gota:.12g}")
+        # Revolutions against the rotation schedule at the frame's time: the
+        # run lands on or just past each target, by less than one step.
+        dt = t / step if step > 0 else 0.0
+        actual = schedule_revolutions(t)
+        T.check(-1e-12 <= actual - r <= omega * dt / (2 * math.pi) + 1e-12,
+                f"{name}: schedule gives {actual:.9f} revolutions at t = {t:.9f} s (attribute {r})")
+        # position_body is position turned back about the axis through the centre.
+        if k == 0:
+            T.check(np.allclose(x, xb, rtol=0, atol=1e-12), f"{name}: at rest, body frame = lab frame")
+        else:
+            errs = {s: float(np.max(np.abs((xb - centre) @ rotation(s * 2 * math.pi * actual).T + centre - x)))
+                    for s in (1, -1)}
+            best = min(errs, key=errs.get)
+            sign = sign or best
+            T.check(best == sign and errs[best] <= 1e-9,
+                    f"{name}: position = position_body turned by {actual:.6f} rev about the axis "
+                    f"(max error {errs[best]:.3g} m, sense {best:+d})")
+T.check(all(b > a for a, b in zip(times, times[1:])), "snapshot times increase")
+T.check(all(b > a for a, b in zip(frame_revs, frame_revs[1:])), "snapshot revolutions increase")
+
+xdmf = os.path.join(run, "snapshots", "particles.xdmf")
+try:
+    collection = ET.parse(xdmf).getroot().find("Domain/Grid")
+except (OSError, ET.ParseError) as e:
+    collection = None
+    T.check(False, f"particles.xdmf is XML ({e})")
+if collection is not None:
+    T.check(collection.get("CollectionType") == "Temporal", "particles.xdmf is a temporal collection")
+    grids = collection.findall("Grid")
+    xtimes = [float(g.find("Time").get("Value")) for g in grids]
+    T.check(xtimes == times, f"XDMF Time values {xtimes} are the frames' times {times}")
+    for k, g in enumerate(grids):
+        for item in g.iter("DataItem"):
+            file_name, _, dataset = item.text.strip().partition(":/")
+            dims = tuple(int(v) for v in item.get("Dimensions").split())
+            ok = file_name == f"particles_{k:06d}.h5"
+            if ok and os.path.isfile(os.path.join(run, "snapshots", file_name)):
+                with h5py.File(os.path.join(run, "snapshots", file_name), "r") as f:
+                    ok = dataset in f and f[dataset].shape == dims
+            else:
+                ok = False
+            T.check(ok, f"XDMF grid {k}: {item.text.strip()} {dims} exists with that shape")
+
+# ---------------------------------------------------------------- checkpoints
+arrays = {"x": 3, "v": 3, "w": 3, "force": 3, "torque": 3, "radius": 1, "material": 1, "species": 1, "id": 1,
+          "rolling": 1, "inv_mass": 1, "inv_inertia": 1, "list_offsets": 1, "list_partners": 1, "list_history": 3,
+          "x_at_build": 3, "wall_history": 3}
+case_text = open(os.path.join(run, "case.toml")).read()
+for name, phase in (("settled.h5", "settled"), ("checkpoint.h5", "rotating")):
+    with h5py.File(os.path.join(run, name), "r") as f:
+        T.check(T.attr_text(f.attrs["phase"]) == phase, f"{name}: phase {T.attr_text(f.attrs['phase'])!r}")
+        T.check(int(f.attrs["n"]) == n_expected, f"{name}: n = {int(f.attrs['n'])}")
+        T.check(T.attr_text(f.attrs["format"]) == "tumble checkpoint 1", f"{name}: format attribute")
+        T.check(T.attr_text(f.attrs["case"]) == case_text, f"{name}: its 'case' attribute is case.toml")
+        T.check(set(arrays) <= set(f.keys()), f"{name}: holds {sorted(arrays)} (has {sorted(f.keys())})")
+        for a, cols in arrays.items():
+            if a in f:
+                T.check(f[a].ndim == 2 and f[a].shape[1] == cols, f"{name}: {a} has shape {f[a].shape}")
+        if name == "checkpoint.h5":
+            T.check(float(f.attrs["time"]) == mix_times[-1], f"{name}: time {float(f.attrs['time'])} is the last sample's")
+T.finish()

@@ -1,0 +1,82 @@
+#!/usr/bin/env python3
+"""cli_info_and_calibrate: `tumble info`, `--backend` and `tumble calibrate`.
+
+Proves that
+- `tumble info` exits 0 and its "enabled backends:" line lists exactly the
+  backends this build was configured with (TUMBLE_CLI_BACKENDS, set by
+  tests/cli/CMakeLists.txt from CMake's TUMBLE_BACKEND_NAMES), with the
+  first as the selected default;
+- `tumble --backend B info` works and selects B, for every enabled host
+  backend (openmp, serial; cuda is left out: the test machine may have no
+  GPU);
+- `tumble --backend nosuch info` exits 2 (input error) and its message names
+  'nosuch' and every enabled backend;
+- `tumble calibrate --restitution 0.9` prints a damping coefficient c_n, and
+  `tumble calibrate --damping <that c_n>` prints restitution 0.9 back to
+  1e-6 (the two directions of laws/restitution are inverse); the same for
+  e = 0.5; the table that `tumble calibrate` prints has the same c_n at 0.90
+  (to its 6 decimals); and c_n decreases as e increases;
+- `tumble calibrate --restitution 1.5` is refused (non-zero exit code).
+"""
+import os
+import re
+
+import clitest as T
+
+ctx = T.Context()
+configured = [b for b in os.environ.get("TUMBLE_CLI_BACKENDS", "").split(",") if b]
+T.check(bool(configured), f"TUMBLE_CLI_BACKENDS names the configured backends ({configured})")
+
+rc, out, err = ctx.run(["info"], global_args=())
+T.check(rc == 0, f"info: exit code {rc}")
+line = re.search(r"^enabled backends:(.*)$", out, re.M)
+listed = line.group(1).split() if line else []
+T.check(listed == configured, f"info lists the enabled backends {listed} (configured: {configured})")
+sel = re.search(r"^selected backend: (\S+)$", out, re.M)
+T.check(sel is not None and configured and sel.group(1) == configured[0],
+        f"info: the default backend is the first enabled one ({sel.group(1) if sel else None})")
+T.check(re.search(r"^tumble \d+\.\d+", out, re.M) is not None, "info prints the version")
+T.check(re.search(r"^Kokkos \d+\.\d+\.\d+", out, re.M) is not None, "info prints the Kokkos version")
+
+for backend in [b for b in configured if b != "cuda"]:
+    rc, out, err = ctx.run(["info"], global_args=("--backend", backend))
+    T.check(rc == 0 and f"selected backend: {backend}\n" in out, f"--backend {backend} info: exit {rc}, selects {backend}")
+
+rc, out, err = ctx.run(["info"], global_args=("--backend", "nosuch"))
+T.check(rc == 2, f"--backend nosuch info: exit code {rc} (2)")
+T.check("nosuch" in err, "--backend nosuch: the message names the bad backend")
+for b in configured:
+    T.check(b in err, f"--backend nosuch: the message names the enabled backend {b}")
+
+
+def calibrate(args):
+    rc, out, err = ctx.run(["calibrate", *args])
+    T.check(rc == 0, f"calibrate {' '.join(args)}: exit code {rc}")
+    return out
+
+
+number = r"([-+0-9.eE]+)"
+c_of = {}
+for e in ("0.9", "0.5"):
+    out = calibrate(["--restitution", e])
+    m = re.search(r"restitution " + re.escape(e) + r" -> c_n " + number, out)
+    if not T.check(m is not None, f"calibrate --restitution {e} prints 'restitution {e} -> c_n ...'"):
+        continue
+    c_n = m.group(1)
+    c_of[e] = float(c_n)
+    T.check(float(c_n) > 0, f"e = {e}: c_n = {c_n} is positive")
+    out = calibrate(["--damping", c_n])
+    m = re.search(r"c_n \S+ -> restitution " + number, out)
+    back = float(m.group(1)) if m else float("nan")
+    T.check(abs(back - float(e)) <= 1e-6, f"calibrate --damping {c_n} prints restitution {back} = {e} (1e-6)")
+if len(c_of) == 2:
+    T.check(c_of["0.5"] > c_of["0.9"], f"less restitution needs more damping ({c_of['0.5']} > {c_of['0.9']})")
+
+table = calibrate([])
+m = re.search(r"^\s*0\.90\s+" + number + r"\s*$", table, re.M)
+T.check(m is not None and "0.9" in c_of and abs(float(m.group(1)) - c_of["0.9"]) <= 5e-7,
+        f"the table's c_n at 0.90 ({m.group(1) if m else None}) is the one --restitution 0.9 printed")
+
+rc, out, err = ctx.run(["calibrate", "--restitution", "1.5"])
+T.check(rc != 0, f"calibrate --restitution 1.5: refused (exit code {rc})")
+T.finish()

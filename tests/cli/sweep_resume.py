@@ -1,0 +1,83 @@
+#!/usr/bin/env python3
+"""cli_sweep_resume: a sweep stopped part-way is resumed by re-running the
+same command, and a finished sweep is not run again.
+
+1. `tumble sweep CASE --vary baffle.blade_length=0.12,0.2 --out DIR
+   --stop-after 0.25`: exit 0; starts both runs (stderr), each stops at 0.25
+   revolutions with a checkpoint and no DONE; summary.csv has the header
+   (blade_length, k_full, k_axial, k_radial, m0_*, run_dir) and no rows;
+   stdout says 0 of 2 runs finished. Each run's case.toml has its own
+   blade_length.
+2. The same command without --stop-after: stderr says both runs are
+   resuming; both finish (DONE); summary.csv has 2 rows, one per
+   blade_length in order, whose k columns are the runs' own rates.csv values
+   (the summary prints 6 significant digits) and whose run_dir is the run's
+   directory; stdout says 2 of 2; rates.png is a PNG when gnuplot exists.
+3. The same command again: stderr says both were skipped, nothing in the run
+   directories changes (sha256 of every file), summary.csv is the same.
+"""
+import os
+import shutil
+import tomllib
+
+import clitest as T
+
+ctx = T.Context()
+sweep = ctx.path("sweep")
+values = ["0.12", "0.2"]
+names = [f"baffle.blade_length_{v}" for v in values]
+command = ["sweep", T.TINY_BLENDER, "--vary", "baffle.blade_length=" + ",".join(values), "--out", sweep,
+           *ctx.blender_args()]
+summary_header = ["baffle.blade_length", "k_full", "k_axial", "k_radial", "m0_full", "m0_axial", "m0_radial", "run_dir"]
+
+# 1. stopped after 0.25 revolutions
+rc, out, err = ctx.run(command + ["--stop-after", "0.25"])
+T.check(rc == 0, f"sweep --stop-after 0.25: exit code {rc}")
+for name, v in zip(names, values):
+    run = os.path.join(sweep, name)
+    T.check(f"tumble sweep: run {name}\n" in err, f"first sweep: stderr says run {name} started (not resuming)")
+    T.check(os.path.isfile(os.path.join(run, "checkpoint.h5")), f"first sweep: {name} has a checkpoint")
+    T.check(not os.path.exists(os.path.join(run, "DONE")), f"first sweep: {name} is not DONE")
+    try:
+        with open(os.path.join(run, "case.toml"), "rb") as f:
+            blade = tomllib.load(f)["baffle"]["blade_length"]
+    except (OSError, KeyError, tomllib.TOMLDecodeError) as e:
+        blade = repr(e)
+    T.check(blade == float(v), f"first sweep: {name}/case.toml has blade_length {blade}")
+header, rows = T.read_csv(os.path.join(sweep, "summary.csv"))
+T.check(header == summary_header, f"first sweep: summary.csv header {header}")
+T.check(rows == [], f"first sweep: summary.csv has no finished runs ({len(rows)} rows)")
+T.check("0 of 2 runs finished" in out, "first sweep: stdout says 0 of 2 runs finished")
+
+# 2. resumed to the end
+rc, out, err = ctx.run(command)
+T.check(rc == 0, f"sweep (resume): exit code {rc}")
+for name in names:
+    T.check(f"tumble sweep: run {name} (resuming)" in err, f"second sweep: stderr says {name} is resuming")
+    T.check(os.path.isfile(os.path.join(sweep, name, "DONE")), f"second sweep: {name} is DONE")
+T.check(not [d for d in os.listdir(sweep) if ".incomplete-" in d], "second sweep: no run was set aside as incomplete")
+T.check("2 of 2 runs finished" in out, "second sweep: stdout says 2 of 2 runs finished")
+header, rows = T.read_csv(os.path.join(sweep, "summary.csv"))
+T.check(header == summary_header, f"second sweep: summary.csv header {header}")
+T.check(len(rows) == 2, f"second sweep: summary.csv has {len(rows)} rows (2)")
+for row, name, v in zip(rows, names, values):
+    T.check(row[0] == v, f"summary row for {name}: blade_length {row[0]}")
+    T.check(os.path.normpath(row[-1]) == os.path.join(sweep, name), f"summary row for {name}: run_dir {row[-1]}")
+    rates = {r[0]: r for r in T.read_csv(os.path.join(sweep, name, "rates.csv"))[1]}
+    for column, index in zip(("k_full", "k_axial", "k_radial"), ("full", "axial", "radial")):
+        got = float(row[summary_header.index(column)])
+        want = float(rates[index][1]) if index in rates else float("nan")
+        T.check(abs(got - want) <= 1e-5 * abs(want) + 1e-12, f"summary row for {name}: {column} {got} = rates.csv k {want}")
+if shutil.which("gnuplot"):
+    T.check(T.is_png(os.path.join(sweep, "rates.png")), "second sweep: rates.png is a PNG")
+summary_text = open(os.path.join(sweep, "summary.csv")).read()
+
+# 3. nothing left to do
+before = {name: T.tree_hashes(os.path.join(sweep, name)) for name in names}
+rc, out, err = ctx.run(command)
+T.check(rc == 0, f"sweep (third time): exit code {rc}")
+for name in names:
+    T.check(f"tumble sweep: {name} finished earlier, skipped" in err, f"third sweep: stderr says {name} was skipped")
+    T.check(T.tree_hashes(os.path.join(sweep, name)) == before[name], f"third sweep: {name} untouched")
+T.check(open(os.path.join(sweep, "summary.csv")).read() == summary_text, "third sweep: summary.csv unchanged")
+T.finish()
