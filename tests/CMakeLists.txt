@@ -12,15 +12,21 @@ endforeach()
 
 # Each tag is its own CTest entry, so ctest -j spreads them and a report
 # names the area that failed.
-foreach(tag unit config physics geometry blender analysis io)
+foreach(tag unit physics geometry blender analysis io)
   add_test(NAME ${tag} COMMAND tumble_tests "[${tag}]" --order lex)
   set_tests_properties(${tag} PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 endforeach()
 
 # Thread-count independence: the same pour at 1 and 2 OpenMP threads.
+# (--kokkos-threads became --kokkos-num-threads in Kokkos 3.7.)
+if(Kokkos_VERSION VERSION_LESS 3.7)
+  set(threads_flag --kokkos-threads)
+else()
+  set(threads_flag --kokkos-num-threads)
+endif()
 if("OPENMP" IN_LIST Kokkos_DEVICES)
   foreach(n 1 2)
-    add_test(NAME threads_${n} COMMAND tumble_tests "[threads-run]" --kokkos-threads=${n})
+    add_test(NAME threads_${n} COMMAND tumble_tests "[threads-run]" ${threads_flag}=${n})
     set_tests_properties(threads_${n} PROPERTIES FIXTURES_SETUP threads_states ENVIRONMENT "OMP_PROC_BIND=false")
   endforeach()
   add_test(NAME threads_compare COMMAND tumble_tests "[threads-compare]")

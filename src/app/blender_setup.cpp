@@ -5,6 +5,7 @@
 #include <numeric>
 #include <random>
 
+#include "config/model_builder.hpp"
 #include "core/error.hpp"
 #include "geometry/baffle.hpp"
 #include "geometry/canonical_text.hpp"
@@ -16,12 +17,6 @@
 
 namespace tumble::app {
 namespace {
-
-int material_index(const config::CaseConfig& c, const std::string& name, const char* key) {
-  for (std::size_t i = 0; i < c.materials.size(); ++i)
-    if (c.materials[i].name == name) return static_cast<int>(i);
-  throw InputError(c.path + ": " + key + " = '" + name + "': no [[material]] of that name");
-}
 
 double grid_spacing(const config::CaseConfig& c) {
   const auto& b = *c.blender;
@@ -90,8 +85,9 @@ BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::st
   m.accumulation = c.accumulation;
   m.check_every = c.check_every;
   m.reorder_every = c.reorder_every;
-  const int wall_material = material_index(c, b.wall_material, "blender.wall_material");
-  const int particle_material = material_index(c, b.particle_material, "fill.material");
+  // Names were resolved (and checked) by the case reader.
+  const int wall_material = b.wall_material_index;
+  const int particle_material = b.particle_material_index;
 
   VesselGrids grids = make_vessel_grids(c);
   world.grid_spacing = grid_spacing(c);
@@ -105,10 +101,10 @@ BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::st
                 std::to_string(world.grid_spacing * 1e3) + " mm");
 
   // Particle count: given, or a fill fraction of the free volume as a loose
-  // bed of bulk solid fraction 0.6.
+  // bed of the case's bulk solid fraction (fill.bed_solid_fraction).
   const double d = b.diameter, pd = b.polydispersity;
   const double mean_volume = M_PI / 6.0 * d * d * d * (1.0 + pd * pd);  // <d^3> of a uniform +-pd spread, to O(pd^2)
-  long count = b.count ? *b.count : static_cast<long>(*b.fill_fraction * world.free_volume * 0.6 / mean_volume);
+  long count = b.count ? *b.count : static_cast<long>(*b.fill_fraction * world.free_volume * b.bed_solid_fraction / mean_volume);
   if (count < 1) throw InputError(c.path + ": [fill] gives no particles");
 
   // Jittered simple-cubic lattice in the free volume, filled from the bottom;
@@ -150,14 +146,11 @@ BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::st
   log.push_back("filling: " + std::to_string(count) + " particles of " + std::to_string(d * 1e3) + " mm (+-" +
                 std::to_string(pd * 100) + " %)");
 
-  // Time step and skin from the particles.
-  const auto& pm = m.particle_materials[particle_material];
-  const double r_min = 0.5 * d * (1.0 - pd);
-  const laws::TimeStepLimits limits =
-      laws::time_step_limits(r_min, pm.density, pm.youngs_modulus, pm.poisson_ratio, c.characteristic_speed);
+  // Time step from the particle-particle and particle-wall contact times.
+  const laws::TimeStepLimits limits = config::case_time_step_limits(c);
   m.dt = c.time_step ? *c.time_step : limits.recommended;
   const std::string problem = laws::check_time_step(m.dt, limits);
-  if (!problem.empty()) throw InputError(c.path + ": simulation.time_step: " + problem);
+  if (!problem.empty()) throw InputError(c.sources("simulation.time_step") + ": " + problem);
   m.skin = c.skin > 0 ? c.skin : 0.2 * 0.5 * d_max;
 
   world.axis = rotation_axis(b);

@@ -1,6 +1,7 @@
 // app/cmd_info: `tumble info` prints what this build can do, so a user can
 // check a GPU workstation before starting a study.
 #include <Kokkos_Core.hpp>
+#include <cstdlib>
 #include <iostream>
 #include <sstream>
 #include <thread>
@@ -22,9 +23,19 @@ KokkosSession::KokkosSession(const CommonOptions& options) {
   bool known = false;
   for (auto name : enabled_backend_names) known = known || options.backend == name;
   if (!known) with_backend(options.backend, NoOp{});
-  Kokkos::InitArguments args;
+  // Without a binding the OpenMP threads may migrate between cores; the
+  // user's own OMP_PROC_BIND / OMP_PLACES win.
+  setenv("OMP_PROC_BIND", "spread", 0);
+  setenv("OMP_PLACES", "threads", 0);
+#if KOKKOS_VERSION >= 30700
+  Kokkos::InitializationSettings settings;  // Kokkos 3.7 and 4.x
+  if (options.threads > 0) settings.set_num_threads(options.threads);
+  Kokkos::initialize(settings);
+#else
+  Kokkos::InitArguments args;  // Kokkos 3.4 - 3.6
   if (options.threads > 0) args.num_threads = options.threads;
   Kokkos::initialize(args);
+#endif
 }
 
 KokkosSession::~KokkosSession() { Kokkos::finalize(); }

@@ -66,6 +66,23 @@ int run_explicit(const RunOptions& o, const config::CaseConfig& c, const RunPath
           trajectory.write_row(row);
         }
   };
+  auto write_final_state = [&] {
+    const HostParticles h = sim.download();
+    io::CsvWriter final_state(paths.dir + "/final_state.csv",
+                              {"time", "id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "radius", "material", "species"});
+    std::vector<int> order(h.n);
+    for (int i = 0; i < h.n; ++i) order[h.id[i]] = i;
+    for (int i : order) {
+      std::vector<double> row = {sim.time(), double(h.id[i])};
+      for (const auto* a : {&h.x, &h.v, &h.w})
+        for (int k = 0; k < 3; ++k) row.push_back((*a)[3 * i + k]);
+      row.push_back(h.radius[i]);
+      row.push_back(h.material[i]);
+      row.push_back(h.species[i]);
+      final_state.write_row(row);
+    }
+    final_state.finish();
+  };
   InterruptGuard guard;
   Progress progress(double(total), "steps");
   write_rows();
@@ -77,29 +94,14 @@ int run_explicit(const RunOptions& o, const config::CaseConfig& c, const RunPath
     if (!o.quiet) progress.update(double(done), backend_name<Space>());
     if (interrupted) {
       trajectory.finish();
-      throw RunAborted("interrupted at t = " + fmt("%.6g", sim.time()) + " s; trajectory written up to there");
+      write_final_state();
+      throw RunAborted("interrupted at t = " + fmt("%.6g", sim.time()) + " s; trajectory and final_state.csv written up to there");
     }
   }
   progress.finish();
   sim.check_health();
   trajectory.finish();
-  if (c.write_final_state) {
-    const HostParticles h = sim.download();
-    io::CsvWriter final_state(paths.dir + "/final_state.csv",
-                              {"id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "radius", "material", "species"});
-    std::vector<int> order(h.n);
-    for (int i = 0; i < h.n; ++i) order[h.id[i]] = i;
-    for (int i : order) {
-      std::vector<double> row = {double(h.id[i])};
-      for (const auto* a : {&h.x, &h.v, &h.w})
-        for (int k = 0; k < 3; ++k) row.push_back((*a)[3 * i + k]);
-      row.push_back(h.radius[i]);
-      row.push_back(h.material[i]);
-      row.push_back(h.species[i]);
-      final_state.write_row(row);
-    }
-    final_state.finish();
-  }
+  if (c.write_final_state) write_final_state();
   std::cout << "tumble: " << total << " steps of " << model.dt << " s on " << backend_name<Space>() << "; results in "
             << paths.dir << "/ (trajectory.csv" << (c.write_final_state ? ", final_state.csv" : "") << ")\n";
   return 0;
@@ -164,9 +166,26 @@ int run_blender(const RunOptions& o, const config::CaseConfig& c, const RunPaths
   progress_state.backend = backend_name<Space>();
   InterruptGuard guard;
 
-  auto save = [&](const std::string& path) { write_checkpoint(path, sim.checkpoint(), progress_state); };
+  // The last checkpoint written, named in every report of a stopped run.
+  std::string last_checkpoint = "none yet";
+  auto save = [&](const std::string& path) {
+    write_checkpoint(path, sim.checkpoint(), progress_state);
+    last_checkpoint = path + " (t = " + fmt("%.6g", sim.time()) + " s)";
+  };
+  // A lost particle or NaN found while stepping stops the run with the
+  // last checkpoint named, so the user knows where to go back to.
+  auto guarded = [&](auto&& action) {
+    try {
+      action();
+    } catch (const RunAborted& e) {
+      throw RunAborted(std::string(e.what()) + "; last checkpoint: " + last_checkpoint);
+    }
+  };
+  auto step = [&](long n) { guarded([&] { sim.run_steps(n); }); };
+  auto checked = [&] { guarded([&] { sim.check_health(); }); };
   std::vector<analysis::MixingSample> samples;
 
+  progress_state.phase = "settling";
   if (o.resume || !o.settled_from.empty()) {
     RunProgress saved;
     const std::string from = o.resume ? paths.checkpoint() : o.settled_from;
@@ -174,19 +193,25 @@ int run_blender(const RunOptions& o, const config::CaseConfig& c, const RunPaths
     sim.restore(cp);
     progress_state.phase = saved.phase;
     progress_state.rotation_start = saved.rotation_start;
+    last_checkpoint = from;
     if (o.resume && file_exists(paths.mixing())) samples = analysis::read_time_series_csv(paths.mixing());
     if (!o.quiet) std::cerr << "tumble: continuing from " << from << " (t = " << sim.time() << " s, phase " << saved.phase << ")\n";
-  } else {
+  }
+  if (progress_state.phase == "settling") {
     // Settle with the vessel at rest until the bed is quiet.
     const long chunk = std::max(1L, std::lround(0.01 / sim.dt()));
     Progress settling(b.settle_time, "s settling");
     while (sim.time() < b.settle_time) {
-      sim.run_steps(chunk);
-      sim.check_health();
+      step(chunk);
+      checked();
       const double mean_energy = sim.kinetic_energy() / sim.particle_count();
       if (!o.quiet) settling.update(sim.time(), "mean kinetic energy " + fmt("%.3g", mean_energy) + " J");
       if (mean_energy < b.settle_energy && sim.time() > 0.05) break;
-      if (interrupted) throw RunAborted("interrupted while settling; nothing to resume from yet");
+      if (interrupted) {
+        save(paths.checkpoint());
+        throw RunAborted("interrupted while settling at t = " + fmt("%.4g", sim.time()) + " s; checkpoint " +
+                         paths.checkpoint() + " written; continue with --resume");
+      }
     }
     settling.finish();
     progress_state.phase = "settled";
@@ -251,7 +276,7 @@ int run_blender(const RunOptions& o, const config::CaseConfig& c, const RunPaths
     while (revolutions() < target - 1e-9) {
       const double speed = std::max(sim.body_motion().omega, 0.05 * rotation.omega) / (2.0 * M_PI);
       const long steps = std::max(1L, static_cast<long>(std::floor((target - revolutions()) / (speed * sim.dt()))));
-      sim.run_steps(std::min(steps, 2000L));
+      step(std::min(steps, 2000L));
       if (interrupted) break;
     }
     if (interrupted) {
@@ -259,7 +284,7 @@ int run_blender(const RunOptions& o, const config::CaseConfig& c, const RunPaths
       throw RunAborted("interrupted at " + fmt("%.4g", revolutions()) + " revolutions; checkpoint " + paths.checkpoint() +
                        " written; continue with --resume");
     }
-    sim.check_health();
+    checked();
     const double n_rev = target;
     observe(n_rev, false);
     if (std::fabs(n_rev / b.checkpoint_interval - std::round(n_rev / b.checkpoint_interval)) < 1e-6 || n_rev >= end - 1e-9)

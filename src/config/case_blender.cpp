@@ -79,6 +79,7 @@ void read_fill(const Section& root, BlenderConfig& bc, const CaseConfig& c) {
     f->blame_near_miss("fill_fraction");
     f->fail("missing key 'count' (number of particles) or 'fill_fraction' (of the vessel volume, in (0, 1))");
   }
+  bc.bed_solid_fraction = f->number("bed_solid_fraction", bc.bed_solid_fraction, Range::open(0, 0.74));
   bc.diameter = f->number("diameter", bc.diameter, Range::above(0));
   bc.polydispersity = f->number("polydispersity", bc.polydispersity, Range::half_open(0, 0.5));
   bc.particle_material = f->required_string("particle_material");

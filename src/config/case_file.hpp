@@ -64,7 +64,8 @@ struct BlenderConfig {
 
   // [fill]
   std::optional<long> count;                // exactly one of count / fill_fraction
-  std::optional<double> fill_fraction;      // of the free vessel volume, as a loose bed (solid fraction 0.6)
+  std::optional<double> fill_fraction;      // of the free vessel volume, as a loose bed of bed_solid_fraction
+  double bed_solid_fraction = 0.6;          // assumed bulk solid fraction of the settled bed (count from fill_fraction)
   double diameter = 0.004;                  // m, mean
   double polydispersity = 0.0;              // uniform +- this fraction of the diameter, [0, 0.5)
   std::string particle_material;

@@ -148,7 +148,7 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
   }
   wall_contacts_.history =
       Kokkos::View<double* [3], Space>("tumble::Walls::history", std::max<std::size_t>(1, std::size_t(n) * walls_.count));
-  wall_contacts_.escape = Kokkos::View<int[2], Space>("tumble::Walls::escape");
+  wall_contacts_.escape = Kokkos::View<long long, Space>("tumble::Walls::escape");
   wall_contacts_.reset_escape();
 
   if (n > 0) {
@@ -218,7 +218,8 @@ void Simulation<Space>::run_steps(long count) {
 
 template <class Space>
 void Simulation<Space>::check_health() const {
-  auto escape = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), wall_contacts_.escape);
+  long long escape = WallContacts<Space>::no_escape;
+  Kokkos::deep_copy(escape, wall_contacts_.escape);
   const auto x = p_.x;
   const auto v = p_.v;
   const auto w = p_.w;
@@ -240,10 +241,13 @@ void Simulation<Space>::check_health() const {
     return s.str();
   };
   if (bad != INT_MAX) throw RunAborted("non-finite state (NaN or inf): " + describe(bad));
-  if (escape(0) != INT_MAX) {
-    const int k = escape(1);
-    const std::string wall = k >= 0 && k < static_cast<int>(model_.walls.size()) ? model_.walls[k].name : "?";
-    throw RunAborted("a particle left the free volume through wall '" + wall + "': " + describe(escape(0)));
+  if (escape != WallContacts<Space>::no_escape) {
+    const int nw = walls_.count;
+    const long long id = escape / nw;
+    const int k = static_cast<int>(escape % nw);
+    const auto ids = detail::to_host_vector<std::int64_t>(p_.id, p_.n);
+    const int i = static_cast<int>(std::find(ids.begin(), ids.end(), id) - ids.begin());
+    throw RunAborted("a particle left the free volume through wall '" + model_.walls[k].name + "': " + describe(i));
   }
 }
 

@@ -5,8 +5,10 @@
 //
 // Also the containment check: a particle whose centre is behind a wall
 // surface (phi < 0) or outside a containment grid has left the vessel; the
-// lowest such particle index and its wall are recorded in `escape` for the
-// host to report (checked every few steps, not every step, to avoid a sync).
+// lowest key id * walls + wall of such particles is recorded in `escape`
+// (one atomic min, so particle and wall always belong together; by global
+// id, so a re-ordering before the check cannot confuse it) for the host to
+// report (checked every few steps, not every step, to avoid a sync).
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <climits>
@@ -23,14 +25,10 @@ struct WallContacts {
   Kokkos::View<double* [3], Space> history;        // [i * walls + k]
   Kokkos::View<laws::PairParams*, Space> params;  // [particle material * wall materials + wall material]
   int wall_materials = 0;
-  Kokkos::View<int[2], Space> escape;             // {lowest escaped particle index, its wall}
+  Kokkos::View<long long, Space> escape;          // lowest id * walls + wall that escaped; no_escape if none
+  static constexpr long long no_escape = LLONG_MAX;
 
-  void reset_escape() {
-    auto h = Kokkos::create_mirror_view(escape);
-    h(0) = INT_MAX;
-    h(1) = -1;
-    Kokkos::deep_copy(escape, h);
-  }
+  void reset_escape() { Kokkos::deep_copy(escape, no_escape); }
 };
 
 template <class Space>
@@ -64,8 +62,7 @@ void compute_wall_forces(const ParticleState<Space>& p, const WallSet<Space>& wa
                                                  grad_all.data() + w.grad_offset, xb);
             if (!s.inside) {
               if (w.containment) {
-                Kokkos::atomic_fetch_min(&escape(0), i);
-                escape(1) = k;
+                Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
               }
               hist(i * nw + k, 0) = hist(i * nw + k, 1) = hist(i * nw + k, 2) = 0.0;
               continue;
@@ -74,8 +71,7 @@ void compute_wall_forces(const ParticleState<Space>& p, const WallSet<Space>& wa
             grad = s.gradient;
           }
           if (phi < 0.0) {
-            Kokkos::atomic_fetch_min(&escape(0), i);
-            escape(1) = k;
+            Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
           }
           const double overlap = r - phi;
           const double g2 = norm2(grad);

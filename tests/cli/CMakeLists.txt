@@ -31,7 +31,8 @@ set(cli_tests
   sweep_resume       sweep_resume.py        600
   analyze            analyze.py             600
   random_loading     random_loading.py      600
-  info_and_calibrate info_and_calibrate.py  300)
+  info_and_calibrate info_and_calibrate.py  300
+  resume_refuses_changed_case resume_changed_case.py 600)
 
 list(LENGTH cli_tests cli_count)
 math(EXPR cli_last "${cli_count} - 1")
@@ -44,7 +45,7 @@ foreach(i RANGE 0 ${cli_last} 3)
   add_test(NAME cli_${name}
            COMMAND ${cli_python} ${CMAKE_CURRENT_SOURCE_DIR}/${script} $<TARGET_FILE:tumble> ${cli_work}/${name})
   set_tests_properties(cli_${name} PROPERTIES
-    ENVIRONMENT "OMP_PROC_BIND=false;TUMBLE_CLI_BACKENDS=${cli_backends}"
+    ENVIRONMENT "OMP_PROC_BIND=false;PYTHONDONTWRITEBYTECODE=1;TUMBLE_CLI_BACKENDS=${cli_backends}"
     TIMEOUT ${timeout}
     LABELS cli)
 endforeach()
@@ -56,7 +57,7 @@ add_test(NAME cli_resume_bitwise_detects_lost_history
          COMMAND ${cli_python} ${CMAKE_CURRENT_SOURCE_DIR}/resume_bitwise.py $<TARGET_FILE:tumble>
                  ${cli_work}/resume_bitwise_detects_lost_history)
 set_tests_properties(cli_resume_bitwise_detects_lost_history PROPERTIES
-  ENVIRONMENT "OMP_PROC_BIND=false;TUMBLE_CLI_MUTATE=drop-history"
+  ENVIRONMENT "OMP_PROC_BIND=false;PYTHONDONTWRITEBYTECODE=1;TUMBLE_CLI_MUTATE=drop-history"
   PASS_REGULAR_EXPRESSION "FAIL: final checkpoint.h5: dataset x float64 [(]300, 3[)] bitwise identical, first difference"
   TIMEOUT 600
   LABELS cli)
@@ -70,3 +71,11 @@ set_tests_properties(cli_resume_bitwise_detects_lost_history PROPERTIES
 # "not empty"); the blender ones also name neither the line nor the --set.
 # Enable once run_case validates the model before touching the directory.
 set_tests_properties(cli_bad_input_late_checks PROPERTIES DISABLED TRUE)
+
+# Known bug, kept failing on purpose until fixed: `tumble run CASE --out DIR
+# --resume` ignores CASE (any existing file will do, even an explicit case)
+# and applies --set overrides to DIR/case.toml without writing it back, so a
+# resumed run can silently continue with other physics (e.g. --set
+# contact.particle_particle.friction=0.6) while case.toml still says 0.3.
+# Enable once run_case refuses a --resume whose case differs from the saved one.
+set_tests_properties(cli_resume_refuses_changed_case PROPERTIES DISABLED TRUE)
