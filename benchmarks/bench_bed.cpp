@@ -39,10 +39,15 @@ Model box_bed(int count, Accumulation mode) {
   m.particle_wall = m.particle_particle;
   m.dt = 2e-5;
   m.skin = 0.1 * d;
-  // Square box holding about 40 layers.
-  const double pitch = 1.02 * d;
-  const int per_row = std::max(4, static_cast<int>(std::sqrt(count / 40.0)));
-  const double width = per_row * pitch + 0.2 * d;
+  // A body-centred cubic packing with nearest neighbours 1.03 d apart
+  // (solid fraction 0.68 / 1.03^3 = 0.62, 8 neighbours): close to a settled
+  // random bed (0.6, 6 to 9 list entries per particle) without minutes of
+  // pouring. Square box holding about 40 cubic cells in height.
+  const double a = 1.03 * d * 2.0 / std::sqrt(3.0);
+  const int cells = std::max(3, static_cast<int>(std::cbrt(count / 2.0 / 40.0 * 1.0) * 1.0 + 0.5) * 1);
+  const int per_row = std::max(3, static_cast<int>(std::sqrt(count / 2.0 / 40.0)));
+  (void)cells;
+  const double width = per_row * a + 0.2 * d;
   const double h = 0.5 * width;
   auto plane = [](Vec3 p, Vec3 n) {
     WallInput w;
@@ -57,9 +62,14 @@ Model box_bed(int count, Accumulation mode) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> jitter(-0.005 * d, 0.005 * d);
   for (int i = 0; i < count; ++i) {
-    const int ix = i % per_row, iy = (i / per_row) % per_row, iz = i / (per_row * per_row);
+    const int site = i / 2, corner = i % 2;
+    const int ix = site % per_row, iy = (site / per_row) % per_row, iz = site / (per_row * per_row);
+    const double shift = corner ? 0.5 * a : 0.0;
+    const double ox = corner && ix == per_row - 1 ? -a : 0.0;  // keep the body centres inside the box
+    const double oy = corner && iy == per_row - 1 ? -a : 0.0;
     ParticleSpec p;
-    p.x = {-h + 0.6 * d + ix * pitch + jitter(rng), -h + 0.6 * d + iy * pitch + jitter(rng), 0.51 * d + iz * pitch};
+    p.x = {-h + 0.6 * d + ix * a + shift + ox + jitter(rng), -h + 0.6 * d + iy * a + shift + oy + jitter(rng),
+           0.51 * d + iz * a + shift};
     p.radius = 0.5 * d * (1.0 + jitter(rng) / d);
     m.particles.push_back(p);
   }
@@ -80,11 +90,14 @@ struct Bench {
       Kokkos::fence();
       const double seconds = timer.seconds();
       const double rate = double(o.particles) * o.steps / seconds;
+      const auto split = sim.profile_forces(20);
       std::printf("backend %-7s mode %-13s particles %d steps %ld: %.3f s, %.4g particle-steps/s, "
-                  "%ld list builds, %.0f bytes/particle, mean KE %.3g J\n",
+                  "%ld list builds (%.1f entries/particle), %.0f bytes/particle, mean KE %.3g J; force time per step: pairs %.3g ms, "
+                  "walls %.3g ms\n",
                   backend_name<Space>(), mode == Accumulation::atomic ? "atomic" : "deterministic", o.particles, o.steps,
-                  seconds, rate, sim.counters().list_builds - builds0, double(sim.device_bytes()) / o.particles,
-                  sim.kinetic_energy() / o.particles);
+                  seconds, rate, sim.counters().list_builds - builds0, double(sim.neighbour_entries()) / o.particles,
+                  double(sim.device_bytes()) / o.particles,
+                  sim.kinetic_energy() / o.particles, split.pair_seconds * 1e3, split.wall_seconds * 1e3);
     }
     return 0;
   }

@@ -3,9 +3,7 @@
 # host tests (geometry, analysis, io) run once.
 add_executable(tumble_tests test_main.cpp)
 target_link_libraries(tumble_tests PRIVATE tumble_engine Catch2::Catch2)
-target_compile_definitions(tumble_tests PRIVATE
-  TUMBLE_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
-  TUMBLE_TEST_TMP="${CMAKE_BINARY_DIR}/test-tmp")
+configure_file(${CMAKE_SOURCE_DIR}/cmake/source_paths.hpp.in ${TUMBLE_GENERATED_DIR}/tumble/source_paths.hpp @ONLY)
 foreach(part unit physics geometry blender analysis io)
   add_subdirectory(${part})
 endforeach()

@@ -105,7 +105,7 @@ BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::st
   const double d = b.diameter, pd = b.polydispersity;
   const double mean_volume = M_PI / 6.0 * d * d * d * (1.0 + pd * pd);  // <d^3> of a uniform +-pd spread, to O(pd^2)
   long count = b.count ? *b.count : static_cast<long>(*b.fill_fraction * world.free_volume * b.bed_solid_fraction / mean_volume);
-  if (count < 1) throw InputError(c.path + ": [fill] gives no particles");
+  if (count < 1) throw InputError(c.sources("fill.count") + " gives no particles");
 
   // Jittered simple-cubic lattice in the free volume, filled from the bottom;
   // the bed then settles under gravity.
@@ -131,8 +131,9 @@ BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::st
         sites.push_back({x, y, z});
       }
   if (static_cast<long>(sites.size()) < count)
-    throw InputError(c.path + ": [fill] asks for " + std::to_string(count) + " particles but only " +
-                     std::to_string(sites.size()) + " fit in the vessel as a loose lattice; lower fill.count / fill.fill_fraction");
+    throw InputError(c.sources("fill.count") + " asks for " + std::to_string(count) +
+                     " particles but only " + std::to_string(sites.size()) +
+                     " fit in the vessel as a loose lattice: lower fill.count / fill.fill_fraction (or the diameter)");
   std::uniform_real_distribution<double> spread(1.0 - pd, 1.0 + pd);
   for (long i = 0; i < count; ++i) {
     const Site& s = sites[i];  // lowest sites first (z outermost)

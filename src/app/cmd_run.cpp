@@ -7,6 +7,8 @@
 #include <csignal>
 #include <cstdio>
 #include <iostream>
+#include <map>
+#include <optional>
 #include <sstream>
 
 #include "analysis/mixing_rate.hpp"
@@ -47,8 +49,7 @@ std::string fmt(const char* f, double a) {
 
 // ----------------------------------------------------------------- explicit
 template <class Space>
-int run_explicit(const RunOptions& o, const config::CaseConfig& c, const RunPaths& paths) {
-  const Model model = config::build_explicit_model(c);
+int run_explicit(const RunOptions& o, const config::CaseConfig& c, const Model& model, const RunPaths& paths) {
   Simulation<Space> sim(model);
   std::vector<std::string> columns = {"time", "id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy", "fz"};
   io::CsvWriter trajectory(paths.dir + "/trajectory.csv", columns);
@@ -154,10 +155,9 @@ void write_pictures(const std::vector<std::array<double, 3>>& body, const HostPa
 }
 
 template <class Space>
-int run_blender(const RunOptions& o, const config::CaseConfig& c, const RunPaths& paths) {
+int run_blender(const RunOptions& o, const config::CaseConfig& c, const BlenderWorld& world,
+                const std::vector<std::string>& log, const RunPaths& paths) {
   const config::BlenderConfig& b = *c.blender;
-  std::vector<std::string> log;
-  BlenderWorld world = make_blender_world(c, log);
   if (!o.quiet)
     for (const auto& line : log) std::cerr << "tumble: " << line << "\n";
   Simulation<Space> sim(world.model);
@@ -315,13 +315,59 @@ int run_blender(const RunOptions& o, const config::CaseConfig& c, const RunPaths
   return 0;
 }
 
+// The resolved case as "[table] key" -> "key = value", without the grid
+// cache directory: where grids are cached does not change the physics, so a
+// resumed run may use another.
+std::map<std::string, std::string> physics_entries(const std::string& text) {
+  std::istringstream in(text);
+  std::map<std::string, std::string> entries;
+  std::string table;
+  int array_index = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.empty()) continue;
+    if (line[0] == '[') {
+      table = line;
+      if (line.rfind("[[", 0) == 0) table += " #" + std::to_string(array_index++);
+      continue;
+    }
+    const std::string key = line.substr(0, line.find(" = "));
+    if (key != "cache_dir") entries[table + " " + key] = line;
+  }
+  return entries;
+}
+
+// "[table] key = new (was old)" for every difference, or "" when none.
+std::string case_differences(const std::string& saved, const std::string& now) {
+  const auto a = physics_entries(saved), b = physics_entries(now);
+  std::string out;
+  auto add = [&](const std::string& text) { out += (out.empty() ? "" : "; ") + text; };
+  for (const auto& [key, line] : b) {
+    const auto it = a.find(key);
+    if (it == a.end()) add(key.substr(0, key.find(' ')) + " " + line + " (not in the run's case)");
+    else if (it->second != line) add(key.substr(0, key.find(' ')) + " " + line + " (was " + it->second.substr(it->second.find(" = ") + 3) + ")");
+  }
+  for (const auto& [key, line] : a)
+    if (!b.count(key)) add(key.substr(0, key.find(' ')) + " " + line + " (missing now)");
+  return out;
+}
+
+// What a run is made of, built and checked in full before its directory
+// is created, so that bad input never leaves files behind.
+struct PreparedRun {
+  config::CaseConfig config;
+  Model explicit_model;             // explicit cases
+  std::optional<BlenderWorld> world;  // blender cases
+  std::vector<std::string> log;
+};
+
 struct RunOnBackend {
   const RunOptions& options;
-  const config::CaseConfig& config;
+  const PreparedRun& run;
   const RunPaths& paths;
   template <class Space>
   int operator()() const {
-    return config.blender ? run_blender<Space>(options, config, paths) : run_explicit<Space>(options, config, paths);
+    return run.world ? run_blender<Space>(options, run.config, *run.world, run.log, paths)
+                     : run_explicit<Space>(options, run.config, run.explicit_model, paths);
   }
 };
 
@@ -330,21 +376,34 @@ RunOptions run_options;
 }  // namespace
 
 int run_case(const RunOptions& o, const std::string& backend) {
-  // Read and validate everything before the run directory is touched.
-  config::CaseConfig c;
-  if (o.resume) {
-    const RunPaths probe{o.out_dir.empty() ? default_run_directory(o.case_path) : o.out_dir};
-    if (!file_exists(probe.case_copy())) throw InputError("--resume: " + probe.case_copy() + " is missing");
-    c = config::read_case(probe.case_copy(), o.overrides);
-  } else {
-    c = config::read_case(o.case_path, o.overrides);
-  }
+  // Read and validate everything (case, geometry, filling, time step) before
+  // the run directory is touched.
+  PreparedRun run;
+  const std::string dir = o.out_dir.empty() ? default_run_directory(o.case_path) : o.out_dir;
+  run.config = config::read_case(o.case_path, o.overrides);
+  const config::CaseConfig& c = run.config;
   if (!c.blender && (o.resume || !o.settled_from.empty()))
     throw InputError("--resume and --from-settled apply to blender cases only");
-  const std::string dir = o.out_dir.empty() ? default_run_directory(o.case_path) : o.out_dir;
+  if (o.resume) {
+    // A resumed run continues the physics it started with: the case given
+    // now (file and --set) must resolve to the run's own case.toml.
+    const RunPaths probe{dir};
+    if (!file_exists(probe.case_copy())) throw InputError("--resume: " + probe.case_copy() + " is missing");
+    config::CaseConfig saved = config::read_case(probe.case_copy());
+    const std::string changed = case_differences(saved.text, c.text);
+    if (!changed.empty())
+      throw InputError("--resume: " + o.case_path + (o.overrides.empty() ? "" : " with the --set values") +
+                       " differs from the case the run in " + dir + " was started with (" + probe.case_copy() +
+                       "): " + changed + ". Resume with the same case and --set values, or start a new run");
+    // Continue with the run's own case; only the grid cache may be elsewhere.
+    if (saved.blender && c.blender) saved.blender->grid_cache = c.blender->grid_cache;
+    run.config = std::move(saved);
+  }
+  if (c.blender) run.world = make_blender_world(c, run.log);
+  else run.explicit_model = config::build_explicit_model(c);
   const RunPaths paths = prepare_run_directory(dir, o.resume);
   if (!o.resume) io::write_file_atomically(paths.case_copy(), c.text);
-  return with_backend(backend, RunOnBackend{o, c, paths});
+  return with_backend(backend, RunOnBackend{o, run, paths});
 }
 
 Command register_run(CLI::App& app) {

@@ -63,7 +63,7 @@ void read_baffle(const Section& root, BlenderConfig& bc, const Section& blender)
   if (bc.baffle_enabled) checked_by_geometry(s ? *s : blender, [&] { geometry::validate_fits(p, bc.tote); });
 }
 
-void read_fill(const Section& root, BlenderConfig& bc, const CaseConfig& c) {
+void read_fill(const Section& root, BlenderConfig& bc, CaseConfig& c) {
   const auto f = root.table("fill");
   if (!f) {
     root.blame_near_miss("fill");
@@ -79,6 +79,8 @@ void read_fill(const Section& root, BlenderConfig& bc, const CaseConfig& c) {
     f->blame_near_miss("fill_fraction");
     f->fail("missing key 'count' (number of particles) or 'fill_fraction' (of the vessel volume, in (0, 1))");
   }
+  // The filling is checked against the vessel later (make_blender_world).
+  c.sources.where["fill.count"] = f->where(bc.count ? "count" : "fill_fraction");
   bc.bed_solid_fraction = f->number("bed_solid_fraction", bc.bed_solid_fraction, Range::open(0, 0.74));
   bc.diameter = f->number("diameter", bc.diameter, Range::above(0));
   bc.polydispersity = f->number("polydispersity", bc.polydispersity, Range::half_open(0, 0.5));

@@ -36,7 +36,8 @@ struct InteractionConfig {
 
 // Where each value came from, for errors raised after reading (the model
 // builder's time-step and placement checks). Keys: "simulation.time_step",
-// "particle.<i>", "wall.<i>"; values: "file:line: [section] key".
+// "particle.<i>", "wall.<i>", "fill.count" (count or fill_fraction);
+// values: "file:line: [section] key".
 struct SourceMap {
   std::string file;
   std::map<std::string, std::string> where;

@@ -38,6 +38,7 @@ class Simulation {
   const StepCounters& counters() const { return counters_; }
   BodyMotion body_motion() const { return motion_at(time_); }
   int particle_count() const { return p_.n; }
+  int neighbour_entries() const { return list_.entries; }
 
   HostParticles download() const;
   SimulationCheckpoint checkpoint() const;
@@ -51,6 +52,14 @@ class Simulation {
   void set_rotation(const RotationSchedule& r) { model_.rotation = r; }
   // Sets the species of every particle from a host array indexed by global id.
   void set_species_by_id(const std::vector<int>& species_of_id);
+
+  // Times `repeats` evaluations of the particle-particle and of the wall
+  // contacts separately (fenced; for benchmarks). The contact histories are
+  // restored afterwards, so the run continues as if never profiled.
+  struct ForceTimes {
+    double pair_seconds, wall_seconds;
+  };
+  ForceTimes profile_forces(int repeats);
 
   double kinetic_energy() const;
   double max_overlap() const;

@@ -342,6 +342,28 @@ void Simulation<Space>::set_species_by_id(const std::vector<int>& species_of_id)
 }
 
 template <class Space>
+typename Simulation<Space>::ForceTimes Simulation<Space>::profile_forces(int repeats) {
+  Kokkos::View<double* [3], Space> pair_history("tumble::profile::pair_history", list_.history.extent(0));
+  Kokkos::View<double* [3], Space> wall_history("tumble::profile::wall_history", wall_contacts_.history.extent(0));
+  Kokkos::deep_copy(pair_history, list_.history);
+  Kokkos::deep_copy(wall_history, wall_contacts_.history);
+  const BodyMotion motion = motion_at(time_);
+  Kokkos::fence();
+  Kokkos::Timer timer;
+  for (int r = 0; r < repeats; ++r) compute_pair_forces(p_, list_, pairs_, model_.gravity, model_.dt, model_.accumulation);
+  Kokkos::fence();
+  ForceTimes t{timer.seconds() / repeats, 0.0};
+  timer.reset();
+  for (int r = 0; r < repeats; ++r) compute_wall_forces(p_, walls_, wall_contacts_, motion, model_.dt);
+  Kokkos::fence();
+  t.wall_seconds = timer.seconds() / repeats;
+  Kokkos::deep_copy(list_.history, pair_history);
+  Kokkos::deep_copy(wall_contacts_.history, wall_history);
+  compute_forces();
+  return t;
+}
+
+template <class Space>
 double Simulation<Space>::kinetic_energy() const {
   const auto v = p_.v;
   const auto w = p_.w;

@@ -1,5 +1,6 @@
 // Cross-section pictures: size from the scale, discs where the geometry puts
 // them, colours by species; read back through libpng.
+#include "tumble/source_paths.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>

@@ -1,5 +1,6 @@
 // Mixing-curve and rate plots through gnuplot (skipped with a warning where
 // the build found no gnuplot).
+#include "tumble/source_paths.hpp"
 #include <catch2/catch.hpp>
 #include <cmath>
 #include <filesystem>

@@ -1,4 +1,5 @@
 // Time-series and rates files: exact round trip and clear errors.
+#include "tumble/source_paths.hpp"
 #include <catch2/catch.hpp>
 #include <filesystem>
 #include <fstream>

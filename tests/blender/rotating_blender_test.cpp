@@ -4,6 +4,7 @@
 // be outside the vessel or inside the baffle (Simulation::check_health
 // throws RunAborted then), and the centres must lie in the vessel grid's
 // free volume.
+#include "tumble/source_paths.hpp"
 #include <catch2/catch.hpp>
 
 #include <fstream>

@@ -6,6 +6,7 @@
 // symmetric, and the flow is chaotic), over two revolutions; whereas the bed
 // does move: its centre of mass in the perpendicular directions travels by
 // more than that.
+#include "tumble/source_paths.hpp"
 #include <catch2/catch.hpp>
 
 #include <fstream>

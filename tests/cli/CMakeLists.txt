@@ -62,20 +62,7 @@ set_tests_properties(cli_resume_bitwise_detects_lost_history PROPERTIES
   TIMEOUT 600
   LABELS cli)
 
-# Known bug, kept failing on purpose until fixed: errors found while the
-# model is built (unsafe time step and overlapping particles of an explicit
-# case, in config::build_explicit_model; unsafe time step and a fill that
-# does not fit of a blender case, in app::make_blender_world) are raised
-# after run_case has called prepare_run_directory, so --out is left behind
-# with case.toml, snapshots/ and pictures/ (and a rerun into it is refused as
-# "not empty"); the blender ones also name neither the line nor the --set.
-# Enable once run_case validates the model before touching the directory.
-set_tests_properties(cli_bad_input_late_checks PROPERTIES DISABLED TRUE)
+# cli_bad_input_late_checks and cli_resume_refuses_changed_case guard two
+# fixed bugs: input checks after the run directory was created, and a
+# --resume that ignored a changed case.
 
-# Known bug, kept failing on purpose until fixed: `tumble run CASE --out DIR
-# --resume` ignores CASE (any existing file will do, even an explicit case)
-# and applies --set overrides to DIR/case.toml without writing it back, so a
-# resumed run can silently continue with other physics (e.g. --set
-# contact.particle_particle.friction=0.6) while case.toml still says 0.3.
-# Enable once run_case refuses a --resume whose case differs from the saved one.
-set_tests_properties(cli_resume_refuses_changed_case PROPERTIES DISABLED TRUE)

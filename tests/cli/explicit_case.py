@@ -8,7 +8,8 @@ row per listed particle per sample, from t = 0 to the case's duration; the
 two spheres really collided (each velocity reversed, and parted at about the
 restitution 0.9 times the impact speed); and the total momentum, with masses
 from the case's density and radii, is the same in the first and the last
-trajectory rows and in final_state.csv to 1e-9 relative to the momentum
+trajectory rows and in final_state.csv (time, id, state, radius,
+material, species; at the last sample's time) to 1e-9 relative to the momentum
 each sphere carries.
 """
 import math
@@ -85,12 +86,13 @@ for r in samples[-1]:
     T.check(all(abs(r[col[c]]) == 0.0 for c in ("fx", "fy", "fz")), f"particle {i}: no force after the contact ended")
 
 # final_state.csv: the same state as the last trajectory sample.
-fs_cols = ["id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "radius", "material", "species"]
+fs_cols = ["time", "id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "radius", "material", "species"]
 fheader, frows = T.read_csv(os.path.join(out, "final_state.csv"))
 T.check(fheader == fs_cols, f"final_state.csv columns {fheader}")
 frows = [[float(v) for v in r] for r in frows]
 fcol = {name: i for i, name in enumerate(fheader)}
 T.check([int(r[fcol["id"]]) for r in frows] == list(range(len(case["particle"]))), "final_state.csv: one row per particle, by id")
+T.check(all(r[fcol["time"]] == times[-1] for r in frows), f"final_state.csv: time is the last sample's ({times[-1]})")
 for r in frows:
     i = int(r[fcol["id"]])
     T.check(r[fcol["radius"]] == float(case["particle"][i]["radius"]), f"final_state particle {i}: radius from the case")

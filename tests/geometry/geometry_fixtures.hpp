@@ -1,6 +1,7 @@
 // Shared by the geometry tests: grids that several test cases read (built
 // once per test run) and the scratch directory.
 #pragma once
+#include "tumble/source_paths.hpp"
 #include <filesystem>
 #include <string>
 

@@ -1,6 +1,7 @@
 // Helpers shared by the io tests: fresh scratch directories under
 // TUMBLE_TEST_TMP, bitwise comparison, and a scan for stray temporaries.
 #pragma once
+#include "tumble/source_paths.hpp"
 #include <cstring>
 #include <filesystem>
 #include <fstream>

@@ -9,6 +9,7 @@
 // Frames 0-2 are written, the series reopened as after a restart, frame 3
 // appended. A second series, "bad", differs in one position of frame 2 by
 // one unit in the last place: the script must reject it.
+#include "tumble/source_paths.hpp"
 #include <catch2/catch.hpp>
 
 #include <cmath>

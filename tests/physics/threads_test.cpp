@@ -2,6 +2,7 @@
 // [threads-run] case once with --kokkos-threads=1 and once with 2; each writes
 // the state of a small poured bed after 600 steps; [threads-compare] checks
 // that the deterministic runs agree bitwise and the atomic runs to rounding.
+#include "tumble/source_paths.hpp"
 #include <catch2/catch.hpp>
 #include <cstdio>
 #include <filesystem>

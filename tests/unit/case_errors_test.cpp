@@ -1,6 +1,7 @@
 // Every user error in a case file is an InputError naming the file, the line
 // and the key, and the allowed range (SPEC.md section 7). Line numbers are
 // found from the text, never hard-coded.
+#include "tumble/source_paths.hpp"
 #include <catch2/catch.hpp>
 
 #include "case_test_support.hpp"

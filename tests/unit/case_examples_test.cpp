@@ -1,5 +1,6 @@
 // Every example case shipped in cases/examples reads without error, and the
 // explicit ones build a model (so the documentation's examples stay true).
+#include "tumble/source_paths.hpp"
 #include <catch2/catch.hpp>
 
 #include <filesystem>

@@ -2,6 +2,7 @@
 // surgery on it, and the line a snippet sits on (so that no test hard-codes
 // a line number).
 #pragma once
+#include "tumble/source_paths.hpp"
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
