@@ -44,10 +44,9 @@ Model box_bed(int count, Accumulation mode) {
   // random bed (0.6, 6 to 9 list entries per particle) without minutes of
   // pouring. Square box holding about 40 cubic cells in height.
   const double a = 1.03 * d * 2.0 / std::sqrt(3.0);
-  const int cells = std::max(3, static_cast<int>(std::cbrt(count / 2.0 / 40.0 * 1.0) * 1.0 + 0.5) * 1);
   const int per_row = std::max(3, static_cast<int>(std::sqrt(count / 2.0 / 40.0)));
-  (void)cells;
-  const double width = per_row * a + 0.2 * d;
+  // Room for the body-centred particles of the last column too.
+  const double width = (per_row + 0.5) * a + 1.2 * d;
   const double h = 0.5 * width;
   auto plane = [](Vec3 p, Vec3 n) {
     WallInput w;
@@ -65,10 +64,8 @@ Model box_bed(int count, Accumulation mode) {
     const int site = i / 2, corner = i % 2;
     const int ix = site % per_row, iy = (site / per_row) % per_row, iz = site / (per_row * per_row);
     const double shift = corner ? 0.5 * a : 0.0;
-    const double ox = corner && ix == per_row - 1 ? -a : 0.0;  // keep the body centres inside the box
-    const double oy = corner && iy == per_row - 1 ? -a : 0.0;
     ParticleSpec p;
-    p.x = {-h + 0.6 * d + ix * a + shift + ox + jitter(rng), -h + 0.6 * d + iy * a + shift + oy + jitter(rng),
+    p.x = {-h + 0.6 * d + ix * a + shift + jitter(rng), -h + 0.6 * d + iy * a + shift + jitter(rng),
            0.51 * d + iz * a + shift};
     p.radius = 0.5 * d * (1.0 + jitter(rng) / d);
     m.particles.push_back(p);
@@ -90,14 +87,15 @@ struct Bench {
       Kokkos::fence();
       const double seconds = timer.seconds();
       const double rate = double(o.particles) * o.steps / seconds;
+      const long builds = sim.counters().list_builds - builds0;
       const auto split = sim.profile_forces(20);
       std::printf("backend %-7s mode %-13s particles %d steps %ld: %.3f s, %.4g particle-steps/s, "
                   "%ld list builds (%.1f entries/particle), %.0f bytes/particle, mean KE %.3g J; force time per step: pairs %.3g ms, "
-                  "walls %.3g ms\n",
+                  "walls %.3g ms, one list build %.3g ms\n",
                   backend_name<Space>(), mode == Accumulation::atomic ? "atomic" : "deterministic", o.particles, o.steps,
-                  seconds, rate, sim.counters().list_builds - builds0, double(sim.neighbour_entries()) / o.particles,
+                  seconds, rate, builds, double(sim.neighbour_entries()) / o.particles,
                   double(sim.device_bytes()) / o.particles,
-                  sim.kinetic_energy() / o.particles, split.pair_seconds * 1e3, split.wall_seconds * 1e3);
+                  sim.kinetic_energy() / o.particles, split.pair_seconds * 1e3, split.wall_seconds * 1e3, split.build_seconds * 1e3);
     }
     return 0;
   }

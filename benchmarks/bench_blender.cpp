@@ -58,16 +58,18 @@ struct Bench {
     sim.run_steps(steps);
     Kokkos::fence();
     const double seconds = timer.seconds();
+    const long builds = sim.counters().list_builds - builds0;
     const auto split = sim.profile_forces(20);
     const int n = sim.particle_count();
     std::printf("backend %s, case %s, %s accumulation, %d particles, dt %.3g s, %ld steps (%.3g rev at %.3g rpm): "
                 "%.3f s, %.4g particle-steps/s; %ld list builds (%.1f entries/particle); device memory %.0f bytes/particle "
-                "(+ grids %.1f MiB); force time per step: pairs %.3g ms, walls %.3g ms (walls/pairs %.2f); set-up %.1f s\n",
+                "(+ grids %.1f MiB); force time per step: pairs %.3g ms, walls %.3g ms (walls/pairs %.2f), one list build %.3g ms; set-up %.1f s\n",
                 backend_name<Space>(), o.case_path.c_str(),
                 c.accumulation == Accumulation::atomic ? "atomic" : "deterministic", n, sim.dt(), steps,
-                o.revolutions, c.blender->rpm, seconds, double(n) * steps / seconds, sim.counters().list_builds - builds0, double(sim.neighbour_entries()) / n,
+                o.revolutions, c.blender->rpm, seconds, double(n) * steps / seconds, builds, double(sim.neighbour_entries()) / n,
                 double(sim.device_bytes() - world.grid_bytes) / n, world.grid_bytes / 1048576.0,
-                split.pair_seconds * 1e3, split.wall_seconds * 1e3, split.wall_seconds / split.pair_seconds, setup_s);
+                split.pair_seconds * 1e3, split.wall_seconds * 1e3, split.wall_seconds / split.pair_seconds,
+                split.build_seconds * 1e3, setup_s);
     return 0;
   }
 };

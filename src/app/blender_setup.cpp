@@ -152,7 +152,7 @@ BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::st
   m.dt = c.time_step ? *c.time_step : limits.recommended;
   const std::string problem = laws::check_time_step(m.dt, limits);
   if (!problem.empty()) throw InputError(c.sources("simulation.time_step") + ": " + problem);
-  m.skin = c.skin > 0 ? c.skin : 0.2 * 0.5 * d_max;
+  m.skin = c.skin > 0 ? c.skin : 0.2 * d_max;  // 0.2 diameters, as Simulation's default
 
   world.axis = rotation_axis(b);
   const double axis_height = b.axis_height ? *b.axis_height : 0.5 * b.tote.bin_height;

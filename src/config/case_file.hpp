@@ -101,7 +101,7 @@ struct CaseConfig {
   double characteristic_speed = 2.0;        // m/s, impact speed for the Hertz-time limit of the auto step
 
   // [neighbour]
-  double skin = 0;                          // m; 0 -> 0.2 x largest radius
+  double skin = 0;                          // m; 0 -> 0.2 x largest diameter
   int reorder_every = 10;
 
   std::vector<MaterialConfig> materials;    // [[material]]

@@ -32,6 +32,13 @@ class CellGrid {
 
   int cells() const { return shape.n[0] * shape.n[1] * shape.n[2]; }
 
+ private:
+  // Scratch kept between builds: device allocations are synchronous and
+  // slow on a GPU, and a list is rebuilt every few tens of steps.
+  Ints counts_;
+
+ public:
+
   // cell_size must be at least the largest interaction cutoff (2 R_max + skin).
   void bin(const ParticleState<Space>& p, double cell_size) {
     const int n = p.n;
@@ -66,7 +73,9 @@ class CellGrid {
     if (static_cast<int>(cell_of.extent(0)) < n) cell_of = Ints("tumble::CellGrid::cell_of", n);
     if (static_cast<int>(cell_particles.extent(0)) < n) cell_particles = Ints("tumble::CellGrid::cell_particles", n);
     if (static_cast<int>(cell_start.extent(0)) < nc + 1) cell_start = Ints("tumble::CellGrid::cell_start", nc + 1);
-    Ints counts("tumble::CellGrid::counts", nc);
+    if (static_cast<int>(counts_.extent(0)) < nc) counts_ = Ints("tumble::CellGrid::counts", nc);
+    const Ints counts = counts_;
+    Kokkos::deep_copy(Kokkos::subview(counts, Kokkos::make_pair(0, nc)), 0);
 
     const CellGridShape s = shape;
     const auto cell_of_ = cell_of;
@@ -89,7 +98,7 @@ class CellGrid {
           partial += counts(c);
           if (final && c == nc - 1) start(nc) = partial;
         });
-    Kokkos::deep_copy(counts, 0);
+    Kokkos::deep_copy(Kokkos::subview(counts, Kokkos::make_pair(0, nc)), 0);
     const auto members = cell_particles;
     Kokkos::parallel_for(
         "tumble::CellGrid::fill", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {

@@ -15,6 +15,7 @@
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <cstdint>
+#include <utility>
 
 #include "contacts/accumulation.hpp"
 #include "contacts/cell_grid.hpp"
@@ -98,21 +99,21 @@ class NeighbourList {
     old_.valid = builds > 0 && static_cast<int>(offsets.extent(0)) == p.n + 1;
     if (!old_.valid) return;
     const int n = p.n;
-    old_.offsets = Ints("tumble::NeighbourList::old_offsets", n + 1);
-    Kokkos::deep_copy(old_.offsets, Kokkos::subview(offsets, Kokkos::make_pair(0, n + 1)));
-    old_.partner_id = Kokkos::View<std::int64_t*, Space>("tumble::NeighbourList::old_partner_id", entries);
-    old_.history = Vectors("tumble::NeighbourList::old_history", entries);
-    old_.row_of_id = Ints("tumble::NeighbourList::old_row_of_id", n);
+    // The current offsets and history become the kept ones by a swap (no
+    // copy); only the partners' ids are written. Buffers grow by a fifth
+    // when too small.
+    std::swap(offsets, old_.offsets);
+    std::swap(history, old_.history);
+    if (static_cast<int>(old_.partner_id.extent(0)) < entries)
+      old_.partner_id = Kokkos::View<std::int64_t*, Space>("tumble::NeighbourList::old_partner_id",
+                                                           entries + entries / 5 + 64);
+    if (static_cast<int>(old_.row_of_id.extent(0)) != n) old_.row_of_id = Ints("tumble::NeighbourList::old_row_of_id", n);
     const auto id = p.id;
     const auto part = partners;
     const auto pid = old_.partner_id;
-    const auto hist = history;
-    const auto ohist = old_.history;
     Kokkos::parallel_for(
-        "tumble::NeighbourList::keep_ids", Kokkos::RangePolicy<Space>(0, entries), KOKKOS_LAMBDA(int e) {
-          pid(e) = id(part(e));
-          for (int k = 0; k < 3; ++k) ohist(e, k) = hist(e, k);
-        });
+        "tumble::NeighbourList::keep_ids", Kokkos::RangePolicy<Space>(0, entries),
+        KOKKOS_LAMBDA(int e) { pid(e) = id(part(e)); });
     const auto row = old_.row_of_id;
     Kokkos::parallel_for(
         "tumble::NeighbourList::keep_rows", Kokkos::RangePolicy<Space>(0, n),
@@ -128,7 +129,8 @@ class NeighbourList {
     const CandidateScan<Space> visit{p.x, p.radius, skin, grid.shape, grid.cell_start, grid.cell_particles,
                                      grid.cell_of};
 
-    Ints counts("tumble::NeighbourList::counts", n);
+    if (static_cast<int>(counts_.extent(0)) != n) counts_ = Ints("tumble::NeighbourList::counts", n);
+    const Ints counts = counts_;
     Kokkos::parallel_for(
         "tumble::NeighbourList::count", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
           int count = 0;
@@ -146,11 +148,10 @@ class NeighbourList {
         total);
     if (n == 0) Kokkos::deep_copy(offsets, 0);
     entries = total;
-    if (static_cast<int>(partners.extent(0)) < total) {
-      const int capacity = total + total / 5 + 64;
-      partners = Ints("tumble::NeighbourList::partners", capacity);
-      history = Vectors("tumble::NeighbourList::history", capacity);
-    }
+    if (static_cast<int>(partners.extent(0)) < total)
+      partners = Ints("tumble::NeighbourList::partners", total + total / 5 + 64);
+    if (static_cast<int>(history.extent(0)) < total)
+      history = Vectors("tumble::NeighbourList::history", total + total / 5 + 64);
     const auto part = partners;
     Kokkos::parallel_for(
         "tumble::NeighbourList::fill", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
@@ -163,9 +164,11 @@ class NeighbourList {
     ++builds;
   }
 
+  // Device memory held, the rebuild scratch included.
   std::size_t bytes() const {
-    return offsets.extent(0) * sizeof(int) + partners.extent(0) * (sizeof(int) + 3 * sizeof(double)) +
-           x_at_build.extent(0) * 3 * sizeof(double);
+    return (offsets.extent(0) + counts_.extent(0) + old_.offsets.extent(0) + old_.row_of_id.extent(0)) * sizeof(int) +
+           partners.extent(0) * sizeof(int) + (history.extent(0) + old_.history.extent(0)) * 3 * sizeof(double) +
+           x_at_build.extent(0) * 3 * sizeof(double) + old_.partner_id.extent(0) * sizeof(std::int64_t);
   }
 
   // Public only because CUDA lambdas may not live in private members.
@@ -210,9 +213,15 @@ class NeighbourList {
             hist(e, 2) = h2;
           }
         });
-    old_ = Kept{};
+    // The kept history and ids are freed: holding them would cost about
+    // 30 bytes per list entry (a third of the memory per particle) for a
+    // saving of two allocations per rebuild.
+    old_.valid = false;
+    old_.history = Vectors();
+    old_.partner_id = Kokkos::View<std::int64_t*, Space>();
   }
  private:
+  Ints counts_;  // per-particle counts, kept between builds
   struct Kept {
     bool valid = false;
     Ints offsets;
@@ -224,6 +233,9 @@ class NeighbourList {
 };
 
 // Permutes every particle array: new index a holds old particle order(a).
+// The new arrays are allocated here and the old ones freed: re-ordering is
+// rare (every few list builds), and a permanent second copy would add about
+// 170 bytes per particle.
 template <class Space>
 void permute_particles(ParticleState<Space>& p, const Kokkos::View<int*, Space>& order) {
   ParticleState<Space> q(p.n);

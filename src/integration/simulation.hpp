@@ -54,10 +54,11 @@ class Simulation {
   void set_species_by_id(const std::vector<int>& species_of_id);
 
   // Times `repeats` evaluations of the particle-particle and of the wall
-  // contacts separately (fenced; for benchmarks). The contact histories are
-  // restored afterwards, so the run continues as if never profiled.
+  // contacts separately, and list rebuilds (fenced; for benchmarks). The
+  // contact histories are restored afterwards; the rebuilds move the
+  // displacement reference, so the run's later rebuild times shift.
   struct ForceTimes {
-    double pair_seconds, wall_seconds;
+    double pair_seconds, wall_seconds, build_seconds;  // build: one list rebuild without re-ordering
   };
   ForceTimes profile_forces(int repeats);
 
@@ -72,6 +73,7 @@ class Simulation {
  private:
   Model model_;
   ParticleState<Space> p_;
+  Kokkos::View<int*, Space> order_;      // re-ordering permutation
   CellGrid<Space> grid_;
   NeighbourList<Space> list_;
   PairTable<Space> pairs_;

@@ -90,7 +90,7 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
     Kokkos::deep_copy(p_.material, mat);
     Kokkos::deep_copy(p_.species, sp);
     Kokkos::deep_copy(p_.id, id);
-    list_.skin = model.skin > 0.0 ? model.skin : 0.2 * r_max;
+    list_.skin = model.skin > 0.0 ? model.skin : 0.4 * r_max;  // 0.2 diameters: measured best of 0.1, 0.2, 0.3 d
     cell_size_ = std::max(2.0 * r_max + list_.skin, 1e-12);
   }
 
@@ -175,11 +175,10 @@ void Simulation<Space>::rebuild(bool reorder) {
   if (reorder) {
     // Cell order (ascending index within a cell) is the new particle order:
     // neighbours in space become neighbours in memory.
-    const auto order = grid_.cell_particles;
-    Kokkos::View<int*, Space> perm("tumble::particles::order", p_.n);
-    Kokkos::deep_copy(perm, Kokkos::subview(order, Kokkos::make_pair(0, p_.n)));
-    permute_particles(p_, perm);
-    permute_wall_history(wall_contacts_, walls_.count, perm);
+    if (static_cast<int>(order_.extent(0)) != p_.n) order_ = Kokkos::View<int*, Space>("tumble::particles::order", p_.n);
+    Kokkos::deep_copy(order_, Kokkos::subview(grid_.cell_particles, Kokkos::make_pair(0, p_.n)));
+    permute_particles(p_, order_);
+    permute_wall_history(wall_contacts_, walls_.count, order_);
     grid_.bin(p_, cell_size_);
     ++counters_.reorders;
   }
@@ -232,12 +231,14 @@ void Simulation<Space>::check_health() const {
         if (!ok && i < m) m = i;
       },
       Kokkos::Min<int>(bad));
+  // Whole arrays to the host: a strided subview cannot be copied out of
+  // device memory.
   auto describe = [&](int i) {
-    auto id = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(p_.id, i));
-    auto xi = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), Kokkos::subview(p_.x, i, Kokkos::ALL()));
+    const auto ids = detail::to_host_vector<std::int64_t>(p_.id, p_.n);
+    const auto x = detail::vectors_to_host(p_.x, p_.n);
     std::ostringstream s;
-    s << "particle id " << id() << " at (" << xi(0) << ", " << xi(1) << ", " << xi(2) << ") m, step "
-      << counters_.steps << ", time " << time_ << " s";
+    s << "particle id " << ids[i] << " at (" << x[3 * i] << ", " << x[3 * i + 1] << ", " << x[3 * i + 2]
+      << ") m, step " << counters_.steps << ", time " << time_ << " s";
     return s.str();
   };
   if (bad != INT_MAX) throw RunAborted("non-finite state (NaN or inf): " + describe(bad));
@@ -352,13 +353,18 @@ typename Simulation<Space>::ForceTimes Simulation<Space>::profile_forces(int rep
   Kokkos::Timer timer;
   for (int r = 0; r < repeats; ++r) compute_pair_forces(p_, list_, pairs_, model_.gravity, model_.dt, model_.accumulation);
   Kokkos::fence();
-  ForceTimes t{timer.seconds() / repeats, 0.0};
+  ForceTimes t{timer.seconds() / repeats, 0.0, 0.0};
   timer.reset();
   for (int r = 0; r < repeats; ++r) compute_wall_forces(p_, walls_, wall_contacts_, motion, model_.dt);
   Kokkos::fence();
   t.wall_seconds = timer.seconds() / repeats;
   Kokkos::deep_copy(list_.history, pair_history);
   Kokkos::deep_copy(wall_contacts_.history, wall_history);
+  Kokkos::fence();
+  timer.reset();
+  for (int r = 0; r < repeats; ++r) rebuild(false);
+  Kokkos::fence();
+  t.build_seconds = timer.seconds() / repeats;
   compute_forces();
   return t;
 }
