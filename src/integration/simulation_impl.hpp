@@ -8,6 +8,7 @@
 
 #include "core/error.hpp"
 #include "integration/simulation.hpp"
+#include "contacts/cell_order.hpp"
 #include "integration/velocity_verlet.hpp"
 
 namespace tumble {
@@ -173,10 +174,9 @@ void Simulation<Space>::rebuild(bool reorder) {
   list_.keep_for_transfer(p_);
   grid_.bin(p_, cell_size_);
   if (reorder) {
-    // Cell order (ascending index within a cell) is the new particle order:
-    // neighbours in space become neighbours in memory.
+    // Neighbours in space become neighbours in memory (contacts/cell_order).
     if (static_cast<int>(order_.extent(0)) != p_.n) order_ = Kokkos::View<int*, Space>("tumble::particles::order", p_.n);
-    Kokkos::deep_copy(order_, Kokkos::subview(grid_.cell_particles, Kokkos::make_pair(0, p_.n)));
+    spatial_order(grid_, p_.n, order_);
     permute_particles(p_, order_);
     permute_wall_history(wall_contacts_, walls_.count, order_);
     grid_.bin(p_, cell_size_);
