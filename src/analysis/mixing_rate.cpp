@@ -1,5 +1,7 @@
 #include "analysis/mixing_rate.hpp"
 
+#include <cstdio>
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
@@ -172,6 +174,13 @@ IndexRates fit_index_rates(const std::vector<MixingSample>& samples) {
     return fit_mixing_rate(n, m);
   };
   return {fit_one(&MixingSample::full), fit_one(&MixingSample::axial), fit_one(&MixingSample::radial)};
+}
+
+std::string rate_summary(const RateFit& fit) {
+  if (!fit.ok) return "n/a (" + fit.message + ")";
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g", fit.k);
+  return text;
 }
 
 }  // namespace tumble::analysis

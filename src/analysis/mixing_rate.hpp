@@ -32,6 +32,9 @@ RateFit fit_mixing_rate(const std::vector<double>& revolutions, const std::vecto
 // The model at N for a fit (also for ones that are not ok).
 double mixing_model(const RateFit& fit, double revolutions);
 
+// "0.1234" for a fit that is ok, else "n/a (<why>)", for summaries.
+std::string rate_summary(const RateFit& fit);
+
 struct IndexRates {
   RateFit full, axial, radial;
 };

@@ -49,7 +49,8 @@ int run_analyze() {
   const bool plotted = analysis::plot_mixing_curves(samples, out + "/mixing.png", "tumble analyze: " + o.run_dir, &message, rates);
   std::printf("%zu snapshots analysed with %.4g m cells (min %d particles)\n", files.size(), frame.cell_size,
               frame.min_particles);
-  std::printf("mixing rate k per revolution: full %.4g, axial %.4g, radial %.4g\n", rates.full.k, rates.axial.k, rates.radial.k);
+  std::printf("mixing rate k per revolution: full %s, axial %s, radial %s\n", analysis::rate_summary(rates.full).c_str(),
+              analysis::rate_summary(rates.axial).c_str(), analysis::rate_summary(rates.radial).c_str());
   std::printf("written: %s/mixing.csv, %s/rates.csv%s\n", out.c_str(), out.c_str(),
               plotted ? (", " + out + "/mixing.png").c_str() : (" (no plot: " + message + ")").c_str());
   return 0;

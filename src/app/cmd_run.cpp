@@ -306,8 +306,8 @@ int run_blender(const RunOptions& o, const config::CaseConfig& c, const BlenderW
   io::write_file_atomically(paths.done_marker(), "finished at t = " + fmt("%.9g", sim.time()) + " s\n");
   std::cout << "tumble: " << sim.particle_count() << " particles, " << b.revolutions << " revolutions on "
             << backend_name<Space>() << "\n"
-            << "  mixing rate k per revolution: full " << fmt("%.4g", rates.full.k) << ", axial " << fmt("%.4g", rates.axial.k)
-            << ", radial " << fmt("%.4g", rates.radial.k) << "\n"
+            << "  mixing rate k per revolution: full " << analysis::rate_summary(rates.full) << ", axial " << analysis::rate_summary(rates.axial)
+            << ", radial " << analysis::rate_summary(rates.radial) << "\n"
             << "  time series: " << paths.mixing() << "\n  rates:       " << paths.rates() << "\n"
             << "  curves:      " << (plotted ? paths.curves() : "(not plotted: " + message + ")") << "\n"
             << "  pictures:    " << paths.pictures() << "/\n  snapshots:   " << snapshots.xdmf_path()
