@@ -43,6 +43,22 @@ KOKKOS_INLINE_FUNCTION bool pair_geometry(const ParticleState<Space>& p, int sel
   return true;
 }
 
+// Evaluates list entry e (particle i with partner j) and updates its history;
+// false when the pair does not touch (the history is then dropped).
+template <class Space>
+KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const Kokkos::View<double* [3], Space>& hist,
+                                           const laws::PairParams& params, int i, int j, int e, double dt,
+                                           laws::ContactGeometry& g, laws::ContactResponse& r) {
+  if (!pair_geometry(p, i, j, g)) {
+    hist(e, 0) = hist(e, 1) = hist(e, 2) = 0.0;
+    return false;
+  }
+  Vec3 delta_t = load3(hist, e);
+  r = laws::contact_response(params, g, dt, delta_t);
+  store3(hist, e, delta_t);
+  return true;
+}
+
 template <class Space>
 void compute_pair_forces(const ParticleState<Space>& p, const NeighbourList<Space>& list,
                          const PairTable<Space>& table, Vec3 gravity, double dt, Accumulation mode) {
@@ -61,13 +77,8 @@ void compute_pair_forces(const ParticleState<Space>& p, const NeighbourList<Spac
           for (int e = off(i); e < off(i + 1); ++e) {
             const int j = part(e);
             laws::ContactGeometry g;
-            if (!pair_geometry(p, i, j, g)) {
-              hist(e, 0) = hist(e, 1) = hist(e, 2) = 0.0;  // contact open: history dropped
-              continue;
-            }
-            Vec3 delta_t = load3(hist, e);
-            const auto r = laws::contact_response(params(mi * nm + p.material(j)), g, dt, delta_t);
-            store3(hist, e, delta_t);
+            laws::ContactResponse r;
+            if (!evaluate_entry(p, hist, params(mi * nm + p.material(j)), i, j, e, dt, g, r)) continue;
             f += r.force;
             t += r.torque;
             roll += r.rolling;
@@ -92,13 +103,12 @@ void compute_pair_forces(const ParticleState<Space>& p, const NeighbourList<Spac
         for (int e = off(i); e < off(i + 1); ++e) {
           const int j = part(e);
           laws::ContactGeometry g;
-          if (j < i || !pair_geometry(p, i, j, g)) {
+          laws::ContactResponse r;
+          if (j < i) {  // the pair is evaluated from its owner row (lower index)
             hist(e, 0) = hist(e, 1) = hist(e, 2) = 0.0;
             continue;
           }
-          Vec3 delta_t = load3(hist, e);
-          const auto r = laws::contact_response(params(mi * nm + p.material(j)), g, dt, delta_t);
-          store3(hist, e, delta_t);
+          if (!evaluate_entry(p, hist, params(mi * nm + p.material(j)), i, j, e, dt, g, r)) continue;
           f += r.force;
           t += r.torque;
           roll += r.rolling;

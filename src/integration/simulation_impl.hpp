@@ -48,6 +48,18 @@ void vectors_from_host(const View& v, const std::vector<double>& values, int n) 
   Kokkos::deep_copy(v, h);
 }
 
+// Mixed contact constants for every (a, b) of two material lists, [a * |b| + b].
+template <class Space>
+Kokkos::View<laws::PairParams*, Space> pair_table(const char* label, const std::vector<laws::Material>& a,
+                                                  const std::vector<laws::Material>& b, const laws::Interaction& in) {
+  Kokkos::View<laws::PairParams*, Space> table(std::string(label), std::max<std::size_t>(1, a.size() * b.size()));
+  auto h = Kokkos::create_mirror_view(table);
+  for (std::size_t i = 0; i < a.size(); ++i)
+    for (std::size_t j = 0; j < b.size(); ++j) h(i * b.size() + j) = laws::mix(a[i], b[j], in);
+  Kokkos::deep_copy(table, h);
+  return table;
+}
+
 }  // namespace detail
 
 template <class Space>
@@ -99,23 +111,11 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
   const int nm = static_cast<int>(model.particle_materials.size());
   const int nwm = static_cast<int>(model.wall_materials.size());
   pairs_.materials = nm;
-  pairs_.params = Kokkos::View<laws::PairParams*, Space>("tumble::Contacts::pair_table", std::max(1, nm * nm));
-  {
-    auto h = Kokkos::create_mirror_view(pairs_.params);
-    for (int a = 0; a < nm; ++a)
-      for (int b = 0; b < nm; ++b)
-        h(a * nm + b) = laws::mix(model.particle_materials[a], model.particle_materials[b], model.particle_particle);
-    Kokkos::deep_copy(pairs_.params, h);
-  }
+  pairs_.params = detail::pair_table<Space>("tumble::Contacts::pair_table", model.particle_materials,
+                                            model.particle_materials, model.particle_particle);
   wall_contacts_.wall_materials = nwm;
-  wall_contacts_.params = Kokkos::View<laws::PairParams*, Space>("tumble::Walls::pair_table", std::max(1, nm * nwm));
-  {
-    auto h = Kokkos::create_mirror_view(wall_contacts_.params);
-    for (int a = 0; a < nm; ++a)
-      for (int b = 0; b < nwm; ++b)
-        h(a * nwm + b) = laws::mix(model.particle_materials[a], model.wall_materials[b], model.particle_wall);
-    Kokkos::deep_copy(wall_contacts_.params, h);
-  }
+  wall_contacts_.params = detail::pair_table<Space>("tumble::Walls::pair_table", model.particle_materials,
+                                                    model.wall_materials, model.particle_wall);
 
   // Walls: grids concatenated into one array each for values and gradients.
   walls_.count = static_cast<int>(model.walls.size());
