@@ -74,17 +74,8 @@ BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::st
   if (!c.blender) throw InputError(c.path + ": not a blender case (no [blender] table)");
   const auto& b = *c.blender;
   BlenderWorld world;
+  world.model = config::common_model(c);
   Model& m = world.model;
-  for (const auto& mat : c.materials) {
-    m.particle_materials.push_back(mat.m);
-    m.wall_materials.push_back(mat.m);
-  }
-  m.particle_particle = c.particle_particle.resolved;
-  m.particle_wall = c.particle_wall.resolved;
-  m.gravity = c.gravity;
-  m.accumulation = c.accumulation;
-  m.check_every = c.check_every;
-  m.reorder_every = c.reorder_every;
   // Names were resolved (and checked) by the case reader.
   const int wall_material = b.wall_material_index;
   const int particle_material = b.particle_material_index;

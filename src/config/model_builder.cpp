@@ -70,22 +70,27 @@ laws::TimeStepLimits case_time_step_limits(const CaseConfig& c) {
   return out;
 }
 
-Model build_explicit_model(const CaseConfig& c) {
-  if (c.is_blender())
-    throw InputError(c.path + ": a [blender] case is set up by the blender commands, not as an explicit case");
-  if (c.particles.empty()) throw InputError(c.path + ": the case has no [[particle]] entries");
-
+Model common_model(const CaseConfig& c) {
   Model m;
   for (const auto& mat : c.materials) m.particle_materials.push_back(mat.m);
   m.wall_materials = m.particle_materials;  // one table, so wall indices are the same names
   m.particle_particle = c.particle_particle.resolved;
   m.particle_wall = c.particle_wall.resolved;
-  m.particles = c.particles;
-  m.walls = c.walls;
   m.gravity = c.gravity;
   m.accumulation = c.accumulation;
   m.check_every = c.check_every;
   m.reorder_every = c.reorder_every;
+  return m;
+}
+
+Model build_explicit_model(const CaseConfig& c) {
+  if (c.is_blender())
+    throw InputError(c.path + ": a [blender] case is set up by the blender commands, not as an explicit case");
+  if (c.particles.empty()) throw InputError(c.path + ": the case has no [[particle]] entries");
+
+  Model m = common_model(c);
+  m.particles = c.particles;
+  m.walls = c.walls;
   double r_max = 0.0;
   for (const auto& p : c.particles) r_max = std::max(r_max, p.radius);
   m.skin = c.skin > 0.0 ? c.skin : 0.2 * r_max;

@@ -14,6 +14,12 @@ namespace tumble::config {
 // [simulation] characteristic_speed.
 laws::TimeStepLimits case_time_step_limits(const CaseConfig& c);
 
+// The parts of a Model every case shares: materials (one table for
+// particles and walls, so indices are the names' indices), interactions,
+// gravity, accumulation, check and re-order intervals. No particles, walls
+// or time step.
+Model common_model(const CaseConfig& c);
+
 // Throws InputError if c is a blender case, or on an unsafe time step, a
 // particle whose centre is behind a plane wall, or two particles overlapping
 // by more than 1 % of the smaller radius.
