@@ -145,16 +145,13 @@ BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::st
   if (!problem.empty()) throw InputError(c.sources("simulation.time_step") + ": " + problem);
   m.skin = c.skin > 0 ? c.skin : 0.2 * d_max;  // 0.2 diameters, as Simulation's default
 
-  world.axis = rotation_axis(b);
-  const double axis_height = b.axis_height ? *b.axis_height : 0.5 * b.tote.bin_height;
-  world.centre = Vec3{0.0, 0.0, axis_height};
+  world.analysis = analysis_frame(c);
   m.rotation.enabled = false;
-  m.rotation.axis = world.axis;
-  m.rotation.centre = world.centre;
+  m.rotation.axis = world.analysis.axis;
+  m.rotation.centre = world.analysis.centre;
   m.rotation.omega = b.rpm * 2.0 * M_PI / 60.0;
   m.rotation.ramp_time = b.ramp_time;
   world.revolution_time = 60.0 / b.rpm;
-  world.analysis = analysis_frame(c);
   return world;
 }
 

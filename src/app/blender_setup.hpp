@@ -29,11 +29,9 @@ struct BlenderWorld {
   double free_volume = 0;      // m3, from the vessel grid
   double closed_form_volume = 0;
   double grid_spacing = 0;
-  std::vector<std::string> grid_files;  // cache files used
   std::size_t grid_bytes = 0;
   double revolution_time = 0;  // s per revolution
-  Vec3 axis{1, 0, 0}, centre{0, 0, 0};
-  AnalysisFrame analysis;
+  AnalysisFrame analysis;      // the rotation axis and centre are model.rotation's
 };
 
 // Builds the walls and the filling. `log` receives one line per stage.

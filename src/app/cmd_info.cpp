@@ -11,18 +11,10 @@
 #include "core/backend.hpp"
 
 namespace tumble::app {
-namespace {
-struct NoOp {
-  template <class Space>
-  int operator()() const { return 0; }
-};
-}  // namespace
 
 KokkosSession::KokkosSession(const CommonOptions& options) {
   // Validates the name before any device is touched.
-  bool known = false;
-  for (auto name : enabled_backend_names) known = known || options.backend == name;
-  if (!known) with_backend(options.backend, NoOp{});
+  check_backend_name(options.backend);
   // Without a binding the OpenMP threads may migrate between cores; the
   // user's own OMP_PROC_BIND / OMP_PLACES win.
   setenv("OMP_PROC_BIND", "spread", 0);

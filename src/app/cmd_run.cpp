@@ -117,6 +117,14 @@ struct BlenderOutputs {
   io::SnapshotSeries snapshots;
 };
 
+// Event times are exact multiples of their interval in revolutions (the loop
+// stops on them), so a relative tolerance only absorbs rounding.
+bool is_multiple(double revolutions, double interval) {
+  if (!(interval > 0)) return false;
+  const double k = revolutions / interval;
+  return std::fabs(k - std::round(k)) < 1e-9 * std::max(1.0, k);
+}
+
 io::SnapshotFrame make_frame(const HostParticles& h, const std::vector<std::array<double, 3>>& body, double time,
                              double revolutions, long step) {
   io::SnapshotFrame f;
@@ -137,7 +145,8 @@ io::SnapshotFrame make_frame(const HostParticles& h, const std::vector<std::arra
 
 void write_pictures(const std::vector<std::array<double, 3>>& body, const HostParticles& h, const BlenderWorld& w,
                     const config::BlenderConfig& b, double revolutions, const std::string& dir) {
-  const std::array<double, 3> axis{w.axis.x, w.axis.y, w.axis.z}, centre{w.centre.x, w.centre.y, w.centre.z};
+  const Vec3 a = w.model.rotation.axis, c = w.model.rotation.centre;
+  const std::array<double, 3> axis{a.x, a.y, a.z}, centre{c.x, c.y, c.z};
   const double extent = 1.25 * std::sqrt(2.0) * std::max(b.tote.bin_width, b.tote.bin_height + b.tote.hopper_height);
   for (auto kind : {analysis::SliceKind::radial, analysis::SliceKind::axial}) {
     analysis::SliceSpec s;
@@ -222,9 +231,9 @@ int run_blender(const RunOptions& o, const config::CaseConfig& c, const BlenderW
     // Colour by the loading profile in the body frame (still at rest).
     const HostParticles h = sim.download();
     std::vector<std::array<double, 3>> by_id(h.n);
-    const auto body = to_body_frame(h.x, Mat3{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, world.centre);
+    const auto body = to_body_frame(h.x, Mat3{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, world.model.rotation.centre);
     for (int i = 0; i < h.n; ++i) by_id[h.id[i]] = body[i];
-    sim.set_species_by_id(loading_species(b.loading, by_id, world.axis, world.centre, b.seed));
+    sim.set_species_by_id(loading_species(b.loading, by_id, world.model.rotation.axis, world.model.rotation.centre, b.seed));
     progress_state.phase = "rotating";
     progress_state.rotation_start = sim.time();
     if (!o.quiet) std::cerr << "tumble: settled at t = " << sim.time() << " s; loading '" << b.loading << "', rotating\n";
@@ -235,6 +244,7 @@ int run_blender(const RunOptions& o, const config::CaseConfig& c, const BlenderW
   sim.set_rotation(rotation);
 
   auto revolutions = [&] { return rotation.angle_at(sim.time()) / (2.0 * M_PI); };
+  make_directories(paths.pictures());
   io::SnapshotSeries snapshots = o.resume ? io::SnapshotSeries::reopen(paths.snapshots(), "particles", sim.step_count())
                                           : io::SnapshotSeries(paths.snapshots());
   std::vector<double> pictures = b.pictures_at;
@@ -246,16 +256,12 @@ int run_blender(const RunOptions& o, const config::CaseConfig& c, const BlenderW
   };
   auto observe = [&](double n_rev, bool force_all) {
     const HostParticles h = sim.download();
-    const auto body = to_body_frame(h.x, sim.body_motion().rotation, world.centre);
-    const double tol = 1e-6;
-    auto on = [&](double interval) {
-      return interval > 0 && std::fabs(n_rev / interval - std::round(n_rev / interval)) < tol / interval * 1e3;
-    };
-    if (on(b.analysis_interval) || force_all) {
+    const auto body = to_body_frame(h.x, sim.body_motion().rotation, world.model.rotation.centre);
+    if (force_all || is_multiple(n_rev, b.analysis_interval)) {
       samples.push_back(mixing_sample(body, h.species, world.analysis, n_rev, sim.time()));
       analysis::write_time_series_csv(paths.mixing(), samples);
     }
-    if (on(b.snapshot_interval) || force_all) snapshots.append(make_frame(h, body, sim.time(), n_rev, sim.step_count()));
+    if (force_all || is_multiple(n_rev, b.snapshot_interval)) snapshots.append(make_frame(h, body, sim.time(), n_rev, sim.step_count()));
     for (double p : pictures)
       if (std::fabs(p - n_rev) < 1e-6 * std::max(1.0, p)) write_pictures(body, h, world, b, n_rev, paths.pictures());
   };
@@ -287,7 +293,7 @@ int run_blender(const RunOptions& o, const config::CaseConfig& c, const BlenderW
     checked();
     const double n_rev = target;
     observe(n_rev, false);
-    if (std::fabs(n_rev / b.checkpoint_interval - std::round(n_rev / b.checkpoint_interval)) < 1e-6 || n_rev >= end - 1e-9)
+    if (is_multiple(n_rev, b.checkpoint_interval) || n_rev >= end - 1e-9)
       save(paths.checkpoint());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     const double rate = seconds > 0 ? double(sim.step_count() - steps_start) * sim.particle_count() / seconds : 0.0;

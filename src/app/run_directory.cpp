@@ -31,8 +31,6 @@ RunPaths prepare_run_directory(const std::string& dir, bool resume) {
     throw InputError("output directory " + dir +
                      " already exists and is not empty; nothing was written. Choose another --out, or continue it with --resume");
   make_directories(dir);
-  make_directories(paths.snapshots());
-  make_directories(paths.pictures());
   return paths;
 }
 

@@ -64,10 +64,7 @@ laws::TimeStepLimits case_time_step_limits(const CaseConfig& c) {
       out.hertz = std::min(out.hertz, laws::hertz_contact_time(u.min_radius, mass, y_star, c.characteristic_speed));
     }
   }
-  // Same rule as laws::time_step_limits, applied to the tightest times.
-  out.recommended = std::min(0.1 * out.rayleigh, out.hertz / 30.0);
-  out.unsafe = std::min(0.3 * out.rayleigh, out.hertz / 8.0);
-  return out;
+  return laws::limits_from_times(out.rayleigh, out.hertz);
 }
 
 Model common_model(const CaseConfig& c) {

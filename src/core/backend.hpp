@@ -24,14 +24,22 @@ template <> inline const char* backend_name<Kokkos::Cuda>() { return "cuda"; }
 // Name of the default backend: the first (fastest) enabled one.
 inline std::string default_backend() { return enabled_backend_names[0]; }
 
+// Throws InputError naming the enabled backends unless `name` is one of them.
+inline void check_backend_name(const std::string& name) {
+  std::string known;
+  for (auto n : enabled_backend_names) {
+    if (name == n) return;
+    known += std::string(known.empty() ? "" : ", ") + n;
+  }
+  throw InputError("unknown or disabled backend '" + name + "' (this build has: " + known + ")");
+}
+
 // Calls f.template operator()<ExecSpace>() for the backend called `name`.
 template <class F, std::size_t I = 0>
 decltype(auto) with_backend(const std::string& name, F&& f) {
-  if constexpr (I == std::tuple_size<EnabledBackends>::value) {
-    std::string known;
-    for (auto n : enabled_backend_names) known += std::string(known.empty() ? "" : ", ") + n;
-    throw InputError("unknown or disabled backend '" + name + "' (this build has: " + known + ")");
-    return f.template operator()<std::tuple_element_t<0, EnabledBackends>>();
+  if constexpr (I + 1 == std::tuple_size<EnabledBackends>::value) {
+    check_backend_name(name);  // the last enabled backend, or no backend at all
+    return f.template operator()<std::tuple_element_t<I, EnabledBackends>>();
   } else {
     using Space = std::tuple_element_t<I, EnabledBackends>;
     if (name == backend_name<Space>()) return f.template operator()<Space>();

@@ -231,25 +231,22 @@ void Simulation<Space>::check_health() const {
         if (!ok && i < m) m = i;
       },
       Kokkos::Min<int>(bad));
-  // Whole arrays to the host: a strided subview cannot be copied out of
-  // device memory.
+  if (bad == INT_MAX && escape == WallContacts<Space>::no_escape) return;
+  // Whole arrays to the host (a strided subview cannot be copied out of
+  // device memory); this happens once, when the run stops.
+  const auto ids = detail::to_host_vector<std::int64_t>(p_.id, p_.n);
+  const auto xs = detail::vectors_to_host(p_.x, p_.n);
   auto describe = [&](int i) {
-    const auto ids = detail::to_host_vector<std::int64_t>(p_.id, p_.n);
-    const auto x = detail::vectors_to_host(p_.x, p_.n);
     std::ostringstream s;
-    s << "particle id " << ids[i] << " at (" << x[3 * i] << ", " << x[3 * i + 1] << ", " << x[3 * i + 2]
+    s << "particle id " << ids[i] << " at (" << xs[3 * i] << ", " << xs[3 * i + 1] << ", " << xs[3 * i + 2]
       << ") m, step " << counters_.steps << ", time " << time_ << " s";
     return s.str();
   };
   if (bad != INT_MAX) throw RunAborted("non-finite state (NaN or inf): " + describe(bad));
-  if (escape != WallContacts<Space>::no_escape) {
-    const int nw = walls_.count;
-    const long long id = escape / nw;
-    const int k = static_cast<int>(escape % nw);
-    const auto ids = detail::to_host_vector<std::int64_t>(p_.id, p_.n);
-    const int i = static_cast<int>(std::find(ids.begin(), ids.end(), id) - ids.begin());
-    throw RunAborted("a particle left the free volume through wall '" + model_.walls[k].name + "': " + describe(i));
-  }
+  const int nw = walls_.count;
+  const long long id = escape / nw;
+  const int i = static_cast<int>(std::find(ids.begin(), ids.end(), id) - ids.begin());
+  throw RunAborted("a particle left the free volume through wall '" + model_.walls[escape % nw].name + "': " + describe(i));
 }
 
 template <class Space>

@@ -15,16 +15,21 @@ double hertz_contact_time(double r_eff, double m_eff, double y_star, double spee
   return 2.868 * std::pow(m_eff * m_eff / (r_eff * y_star * y_star * speed), 0.2);
 }
 
+TimeStepLimits limits_from_times(double rayleigh, double hertz) {
+  TimeStepLimits l{};
+  l.rayleigh = rayleigh;
+  l.hertz = hertz;
+  l.recommended = std::min(0.1 * rayleigh, hertz / 30.0);
+  l.unsafe = std::min(0.3 * rayleigh, hertz / 8.0);
+  return l;
+}
+
 TimeStepLimits time_step_limits(double min_radius, double density, double youngs, double poisson,
                                 double characteristic_speed) {
-  TimeStepLimits l{};
-  l.rayleigh = rayleigh_time(min_radius, density, youngs, poisson);
   const double mass = density * 4.0 / 3.0 * M_PI * min_radius * min_radius * min_radius;
   const double y_star = 0.5 * youngs / (1.0 - poisson * poisson);
-  l.hertz = hertz_contact_time(0.5 * min_radius, 0.5 * mass, y_star, characteristic_speed);
-  l.recommended = std::min(0.1 * l.rayleigh, l.hertz / 30.0);
-  l.unsafe = std::min(0.3 * l.rayleigh, l.hertz / 8.0);
-  return l;
+  return limits_from_times(rayleigh_time(min_radius, density, youngs, poisson),
+                           hertz_contact_time(0.5 * min_radius, 0.5 * mass, y_star, characteristic_speed));
 }
 
 std::string check_time_step(double dt, const TimeStepLimits& l) {

@@ -18,6 +18,10 @@ struct TimeStepLimits {
   double unsafe;       // a step above min(0.3 t_R, t_H / 8) is refused
 };
 
+// The rule applied to given critical times (the tightest over a case's
+// materials and contacts).
+TimeStepLimits limits_from_times(double rayleigh, double hertz);
+
 TimeStepLimits time_step_limits(double min_radius, double density, double youngs, double poisson,
                                 double characteristic_speed);
 

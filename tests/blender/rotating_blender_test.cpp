@@ -58,7 +58,7 @@ TEMPLATE_LIST_TEST_CASE("a rotating blender loses no particle and lets none into
       INFO("baffle " << baffle << ", output step " << k);
       REQUIRE_NOTHROW(sim.check_health());
       const HostParticles h = sim.download();
-      const auto body = app::to_body_frame(h.x, sim.body_motion().rotation, world.centre);
+      const auto body = app::to_body_frame(h.x, sim.body_motion().rotation, world.model.rotation.centre);
       for (int i = 0; i < h.n; ++i) {
         const auto s = geometry::sample_grid(vessel.spec.grid, vessel.phi.data(), vessel.grad.data(),
                                              Vec3{body[i][0], body[i][1], body[i][2]});

@@ -44,7 +44,7 @@ TEMPLATE_LIST_TEST_CASE("without offset and baffle the bed stays symmetric about
   while (r.angle_at(sim.time()) < 4 * M_PI) {
     sim.run_steps(static_cast<long>(world.revolution_time / 32 / sim.dt()) + 1);
     const HostParticles h = sim.download();
-    const auto body = app::to_body_frame(h.x, sim.body_motion().rotation, world.centre);
+    const auto body = app::to_body_frame(h.x, sim.body_motion().rotation, world.model.rotation.centre);
     double cx = 0, cy = 0, cz = 0;
     for (const auto& p : body) {
       cx += p[0];
