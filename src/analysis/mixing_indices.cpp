@@ -53,29 +53,35 @@ IndexResult lacey_3d(const Positions& positions, const std::vector<int>& species
   return lacey_3d(positions, species, cells, lo);
 }
 
-IndexResult lacey_axial(const Positions& positions, const std::vector<int>& species,
-                        const Vec3& axis, const Vec3& centre, const CellSpec& cells) {
+namespace {
+
+// The index over cells keyed in the axis frame (e1, e2, axis) of each particle.
+template <class CellKey>
+IndexResult index_in_axis_frame(const Positions& positions, const std::vector<int>& species, const Vec3& axis,
+                                const Vec3& centre, const CellSpec& cells, CellKey cell_key) {
   detail::validate_input(positions, species, cells);
   const AxisFrame frame = make_axis_frame(axis, centre);
   std::vector<std::int64_t> key(positions.size());
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    const Vec3 q = to_axis_frame(frame, positions[i]);
-    key[i] = detail::pack_cell(0, 0, detail::cell_index(q[2], cells.cell_size));
-  }
+  for (std::size_t i = 0; i < positions.size(); ++i) key[i] = cell_key(to_axis_frame(frame, positions[i]));
   return detail::index_from_cells(key, species, cells);
+}
+
+}  // namespace
+
+IndexResult lacey_axial(const Positions& positions, const std::vector<int>& species,
+                        const Vec3& axis, const Vec3& centre, const CellSpec& cells) {
+  // Slabs perpendicular to the axis.
+  return index_in_axis_frame(positions, species, axis, centre, cells, [&](const Vec3& q) {
+    return detail::pack_cell(0, 0, detail::cell_index(q[2], cells.cell_size));
+  });
 }
 
 IndexResult lacey_radial(const Positions& positions, const std::vector<int>& species,
                          const Vec3& axis, const Vec3& centre, const CellSpec& cells) {
-  detail::validate_input(positions, species, cells);
-  const AxisFrame frame = make_axis_frame(axis, centre);
-  std::vector<std::int64_t> key(positions.size());
-  for (std::size_t i = 0; i < positions.size(); ++i) {
-    const Vec3 q = to_axis_frame(frame, positions[i]);
-    key[i] = detail::pack_cell(detail::cell_index(q[0], cells.cell_size),
-                               detail::cell_index(q[1], cells.cell_size), 0);
-  }
-  return detail::index_from_cells(key, species, cells);
+  // Columns along the axis: square cells of the perpendicular plane.
+  return index_in_axis_frame(positions, species, axis, centre, cells, [&](const Vec3& q) {
+    return detail::pack_cell(detail::cell_index(q[0], cells.cell_size), detail::cell_index(q[1], cells.cell_size), 0);
+  });
 }
 
 }  // namespace tumble::analysis
