@@ -21,7 +21,7 @@ add_library(tumble_engine STATIC)
 target_include_directories(tumble_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${TUMBLE_GENERATED_DIR})
 target_link_libraries(tumble_engine PUBLIC tumble_host Kokkos::kokkos CLI11::CLI11)
 
-foreach(stage core config particles laws contacts walls geometry integration analysis io app)
+foreach(stage core model config particles laws contacts walls geometry integration analysis io app)
   add_subdirectory(${stage})
 endforeach()
 

@@ -9,7 +9,7 @@
 
 #include "analysis/mixing_indices.hpp"
 #include "config/case_file.hpp"
-#include "integration/model.hpp"
+#include "model/model.hpp"
 #include "geometry/sdf_grid.hpp"
 #include "io/snapshots.hpp"
 

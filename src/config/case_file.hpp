@@ -8,11 +8,11 @@
 #include <string>
 #include <vector>
 
-#include "contacts/accumulation.hpp"
+#include "model/accumulation.hpp"
 #include "core/vec3.hpp"
 #include "geometry/baffle.hpp"
 #include "geometry/tote_blender.hpp"
-#include "integration/model.hpp"
+#include "model/model.hpp"
 #include "laws/pair_params.hpp"
 #include "particles/particle_spec.hpp"
 

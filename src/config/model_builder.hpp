@@ -4,7 +4,7 @@
 // a wall, overlapping particles. Host only.
 #pragma once
 #include "config/case_file.hpp"
-#include "integration/model.hpp"
+#include "model/model.hpp"
 #include "laws/time_step.hpp"
 
 namespace tumble::config {

@@ -17,7 +17,7 @@
 #include <cstdint>
 #include <utility>
 
-#include "contacts/accumulation.hpp"
+#include "model/accumulation.hpp"
 #include "contacts/cell_grid.hpp"
 #include "particles/particle_state.hpp"
 

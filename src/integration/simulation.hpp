@@ -4,6 +4,7 @@
 // output, checkpoints) and only sees host copies.
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -12,7 +13,7 @@
 #include "contacts/neighbour_list.hpp"
 #include "contacts/pair_forces.hpp"
 #include "integration/checkpoint_data.hpp"
-#include "integration/model.hpp"
+#include "model/model.hpp"
 #include "particles/particle_state.hpp"
 #include "walls/wall_forces.hpp"
 #include "walls/walls.hpp"
@@ -61,6 +62,11 @@ class Simulation {
     double pair_seconds, wall_seconds, build_seconds;  // build: one list rebuild without re-ordering
   };
   ForceTimes profile_forces(int repeats);
+
+  // The neighbour list as (row id, partner id) pairs, global ids, in list
+  // order; the atomic mode's non-owner entries included (tests compare it
+  // with a brute-force search).
+  std::vector<std::array<std::int64_t, 2>> neighbour_pairs() const;
 
   double kinetic_energy() const;
   double max_overlap() const;

@@ -367,6 +367,18 @@ typename Simulation<Space>::ForceTimes Simulation<Space>::profile_forces(int rep
 }
 
 template <class Space>
+std::vector<std::array<std::int64_t, 2>> Simulation<Space>::neighbour_pairs() const {
+  const auto ids = detail::to_host_vector<std::int64_t>(p_.id, p_.n);
+  const auto off = detail::to_host_vector<int>(list_.offsets, p_.n + 1);
+  const auto part = detail::to_host_vector<int>(list_.partners, list_.entries);
+  std::vector<std::array<std::int64_t, 2>> pairs;
+  pairs.reserve(part.size());
+  for (int i = 0; i < p_.n; ++i)
+    for (int e = off[i]; e < off[i + 1]; ++e) pairs.push_back({ids[i], ids[part[e]]});
+  return pairs;
+}
+
+template <class Space>
 double Simulation<Space>::kinetic_energy() const {
   const auto v = p_.v;
   const auto w = p_.w;

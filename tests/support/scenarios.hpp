@@ -4,7 +4,7 @@
 #include <cmath>
 #include <vector>
 
-#include "integration/model.hpp"
+#include "model/model.hpp"
 #include "laws/restitution.hpp"
 
 namespace tumble::test {

@@ -1,4 +1,4 @@
-// contacts/accumulation: how contact forces are summed (see neighbour_list.hpp).
+// model/accumulation: how contact forces are summed (see neighbour_list.hpp).
 //  deterministic: full neighbour list, each particle sums its own contacts in
 //                 a fixed order; bitwise identical for any thread count.
 //  atomic:        each pair evaluated once, scattered with atomic adds;
