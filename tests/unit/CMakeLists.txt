@@ -10,3 +10,8 @@ set(config_test_sources
 target_sources(tumble_tests PRIVATE ${config_test_sources})
 tumble_host_only(${config_test_sources})
 # --- end config --------------------------------------------------------------
+
+# --- the contact law on plain numbers ([unit], no Kokkos) --------------------
+set(law_test_sources contact_law_test.cpp)
+target_sources(tumble_tests PRIVATE ${law_test_sources})
+tumble_host_only(${law_test_sources})
