@@ -1,14 +1,13 @@
 # analysis: host-only mixing analysis of body-frame particle snapshots
 # (Lacey / RSD indices, mixing-rate fit, time-series and rates files, plots,
-# pattern pictures). Reads nothing of the engine; writes only through io/.
+# pattern pictures). Reads nothing of the engine; reads and writes files only
+# through io/ (CSV tables, PNG pictures, atomic writes).
 set(analysis_sources
   axis_frame.cpp
   cell_statistics.cpp
   mixing_indices.cpp
   mixing_rate.cpp
-  csv.cpp
   time_series.cpp
-  png_file.cpp
   pattern_picture.cpp
   gnuplot_runner.cpp
   plots.cpp)

@@ -42,9 +42,9 @@ std::pair<int, int> picture_size(const SliceSpec& slice) {
           pixels(slice.view_height, slice.metres_per_pixel, "view_height")};
 }
 
-RgbImage render_cross_section(const Positions& positions, const std::vector<int>& species,
-                              const std::vector<double>& radius, const Vec3& axis, const Vec3& centre,
-                              const SliceSpec& slice) {
+io::RgbImage render_cross_section(const Positions& positions, const std::vector<int>& species,
+                                  const std::vector<double>& radius, const Vec3& axis, const Vec3& centre,
+                                  const SliceSpec& slice) {
   if (positions.size() != species.size())
     throw std::invalid_argument("picture: " + std::to_string(positions.size()) + " positions but " +
                                 std::to_string(species.size()) + " species");
@@ -90,7 +90,7 @@ RgbImage render_cross_section(const Positions& positions, const std::vector<int>
   // The viewer looks along -normal: larger depth is nearer, drawn later.
   std::stable_sort(discs.begin(), discs.end(), [](const Disc& a, const Disc& b) { return a.depth < b.depth; });
 
-  RgbImage image;
+  io::RgbImage image;
   image.width = width;
   image.height = height;
   image.rgb.resize(static_cast<std::size_t>(width) * height * 3);
@@ -118,7 +118,7 @@ RgbImage render_cross_section(const Positions& positions, const std::vector<int>
 void write_cross_section_png(const Positions& positions, const std::vector<int>& species,
                              const std::vector<double>& radius, const Vec3& axis, const Vec3& centre,
                              const SliceSpec& slice, const std::string& path) {
-  write_png(path, render_cross_section(positions, species, radius, axis, centre, slice));
+  io::write_png(path, render_cross_section(positions, species, radius, axis, centre, slice));
 }
 
 }  // namespace tumble::analysis

@@ -10,7 +10,7 @@
 
 #include "analysis/axis_frame.hpp"
 #include "analysis/mixing_indices.hpp"
-#include "analysis/png_file.hpp"
+#include "io/png_file.hpp"
 
 namespace tumble::analysis {
 
@@ -48,9 +48,9 @@ std::pair<int, int> picture_size(const SliceSpec& slice);
 // Throws std::invalid_argument for mismatched sizes, species not 0/1, a
 // radius <= 0 or non-finite input; std::runtime_error if the file cannot be
 // written (nothing is left at `path` then).
-RgbImage render_cross_section(const Positions& positions, const std::vector<int>& species,
-                              const std::vector<double>& radius, const Vec3& axis, const Vec3& centre,
-                              const SliceSpec& slice);
+io::RgbImage render_cross_section(const Positions& positions, const std::vector<int>& species,
+                                  const std::vector<double>& radius, const Vec3& axis, const Vec3& centre,
+                                  const SliceSpec& slice);
 void write_cross_section_png(const Positions& positions, const std::vector<int>& species,
                              const std::vector<double>& radius, const Vec3& axis, const Vec3& centre,
                              const SliceSpec& slice, const std::string& path);

@@ -2,15 +2,14 @@
 
 #include <stdexcept>
 
-#include "analysis/csv.hpp"
 #include "io/atomic_file.hpp"
+#include "io/csv_reader.hpp"
+#include "io/csv_writer.hpp"
 
 namespace tumble::analysis {
 namespace {
 
-using detail::csv_double;
-using detail::csv_int;
-using detail::csv_number;
+using io::CsvTable;
 
 struct IndexColumns {
   const char* prefix;
@@ -25,32 +24,32 @@ const char* const kFields[] = {"cells_used", "cells_skipped", "n_mean", "varianc
 std::string col(const IndexColumns& ix, const char* field) { return std::string(ix.prefix) + field; }
 
 std::string field_text(const IndexResult& r, const std::string& field, const std::string& name) {
-  if (field == "lacey") return csv_number(r.lacey, name);
-  if (field == "rsd") return csv_number(r.rsd, name);
+  if (field == "lacey") return io::csv_finite_number(r.lacey, name);
+  if (field == "rsd") return io::csv_finite_number(r.rsd, name);
   if (field == "cells_used") return std::to_string(r.cells_used);
   if (field == "cells_skipped") return std::to_string(r.cells_skipped);
-  if (field == "n_mean") return csv_number(r.n_mean, name);
-  if (field == "variance") return csv_number(r.variance, name);
-  if (field == "p") return csv_number(r.p, name);
-  if (field == "cell_size") return csv_number(r.cell_size, name);
+  if (field == "n_mean") return io::csv_finite_number(r.n_mean, name);
+  if (field == "variance") return io::csv_finite_number(r.variance, name);
+  if (field == "p") return io::csv_finite_number(r.p, name);
+  if (field == "cell_size") return io::csv_finite_number(r.cell_size, name);
   return to_string(r.status);
 }
 
-void read_field(const detail::CsvTable& t, std::size_t row, IndexResult& r, const std::string& field,
+void read_field(const CsvTable& t, std::size_t row, IndexResult& r, const std::string& field,
                 const std::string& name) {
-  if (field == "lacey") r.lacey = csv_double(t, row, name);
-  else if (field == "rsd") r.rsd = csv_double(t, row, name);
-  else if (field == "cells_used") r.cells_used = csv_int(t, row, name);
-  else if (field == "cells_skipped") r.cells_skipped = csv_int(t, row, name);
-  else if (field == "n_mean") r.n_mean = csv_double(t, row, name);
-  else if (field == "variance") r.variance = csv_double(t, row, name);
-  else if (field == "p") r.p = csv_double(t, row, name);
-  else if (field == "cell_size") r.cell_size = csv_double(t, row, name);
+  if (field == "lacey") r.lacey = t.finite_number(row, name);
+  else if (field == "rsd") r.rsd = t.finite_number(row, name);
+  else if (field == "cells_used") r.cells_used = t.integer(row, name);
+  else if (field == "cells_skipped") r.cells_skipped = t.integer(row, name);
+  else if (field == "n_mean") r.n_mean = t.finite_number(row, name);
+  else if (field == "variance") r.variance = t.finite_number(row, name);
+  else if (field == "p") r.p = t.finite_number(row, name);
+  else if (field == "cell_size") r.cell_size = t.finite_number(row, name);
   else {
     try {
-      r.status = index_status_from_string(detail::csv_text(t, row, name));
+      r.status = index_status_from_string(t.text(row, name));
     } catch (const std::invalid_argument& e) {
-      throw std::runtime_error(t.path + ":" + std::to_string(t.line[row]) + ": column '" + name + "': " + e.what());
+      throw std::runtime_error(t.where(row) + "column '" + name + "': " + e.what());
     }
   }
 }
@@ -101,8 +100,8 @@ std::string format_time_series(const std::vector<MixingSample>& samples) {
     for (const Column& c : columns()) {
       if (!first) out += ',';
       first = false;
-      if (c.name == "revolutions") out += csv_number(s.revolutions, where + c.name);
-      else if (c.name == "time_s") out += csv_number(s.time_s, where + c.name);
+      if (c.name == "revolutions") out += io::csv_finite_number(s.revolutions, where + c.name);
+      else if (c.name == "time_s") out += io::csv_finite_number(s.time_s, where + c.name);
       else out += field_text(s.*(c.index->member), c.field, where + c.name);
     }
     out += '\n';
@@ -115,13 +114,13 @@ void write_time_series_csv(const std::string& path, const std::vector<MixingSamp
 }
 
 std::vector<MixingSample> read_time_series_csv(const std::string& path) {
-  const detail::CsvTable t = detail::read_csv(path);
-  detail::require_columns(t, time_series_columns());
+  const CsvTable t = io::read_csv(path);
+  t.require_columns(time_series_columns());
   std::vector<MixingSample> samples(t.rows.size());
   for (std::size_t row = 0; row < t.rows.size(); ++row) {
     MixingSample& s = samples[row];
-    s.revolutions = csv_double(t, row, "revolutions");
-    s.time_s = csv_double(t, row, "time_s");
+    s.revolutions = t.finite_number(row, "revolutions");
+    s.time_s = t.finite_number(row, "time_s");
     for (const Column& c : columns())
       if (c.index) read_field(t, row, s.*(c.index->member), c.field, c.name);
   }
@@ -133,9 +132,10 @@ std::string format_rates(const IndexRates& rates) {
   for (int i = 0; i < 3; ++i) {
     const RateFit& f = rates.*kRateMembers[i];
     const std::string name = kRateIndexNames[i];
-    out += name + ',' + csv_number(f.k, name + " k") + ',' + csv_number(f.m0, name + " m0") + ',' +
-           csv_number(f.rms_residual, name + " rms_residual") + ',' + std::to_string(f.points) + ',' +
-           (f.ok ? "true" : "false") + ',' + detail::csv_field(f.message) + '\n';
+    out += name + ',' + io::csv_finite_number(f.k, name + " k") + ',' +
+           io::csv_finite_number(f.m0, name + " m0") + ',' +
+           io::csv_finite_number(f.rms_residual, name + " rms_residual") + ',' + std::to_string(f.points) + ',' +
+           (f.ok ? "true" : "false") + ',' + io::csv_field(f.message) + '\n';
   }
   return out;
 }
@@ -145,27 +145,27 @@ void write_rates_csv(const std::string& path, const IndexRates& rates) {
 }
 
 IndexRates read_rates_csv(const std::string& path) {
-  const detail::CsvTable t = detail::read_csv(path);
-  detail::require_columns(t, {"index", "k", "m0", "rms_residual", "points", "ok", "message"});
+  const CsvTable t = io::read_csv(path);
+  t.require_columns({"index", "k", "m0", "rms_residual", "points", "ok", "message"});
   IndexRates rates{};
   bool seen[3] = {false, false, false};
   for (std::size_t row = 0; row < t.rows.size(); ++row) {
-    const std::string& name = detail::csv_text(t, row, "index");
+    const std::string& name = t.text(row, "index");
     int i = 0;
     while (i < 3 && name != kRateIndexNames[i]) ++i;
-    const std::string where = path + ":" + std::to_string(t.line[row]) + ": ";
+    const std::string where = t.where(row);
     if (i == 3) throw std::runtime_error(where + "unknown index '" + name + "' (full, axial or radial)");
     if (seen[i]) throw std::runtime_error(where + "index '" + name + "' appears twice");
     seen[i] = true;
     RateFit& f = rates.*kRateMembers[i];
-    f.k = csv_double(t, row, "k");
-    f.m0 = csv_double(t, row, "m0");
-    f.rms_residual = csv_double(t, row, "rms_residual");
-    f.points = csv_int(t, row, "points");
-    const std::string& ok = detail::csv_text(t, row, "ok");
+    f.k = t.finite_number(row, "k");
+    f.m0 = t.finite_number(row, "m0");
+    f.rms_residual = t.finite_number(row, "rms_residual");
+    f.points = t.integer(row, "points");
+    const std::string& ok = t.text(row, "ok");
     if (ok != "true" && ok != "false") throw std::runtime_error(where + "column 'ok': expected true or false, got '" + ok + "'");
     f.ok = ok == "true";
-    f.message = detail::csv_text(t, row, "message");
+    f.message = t.text(row, "message");
   }
   for (int i = 0; i < 3; ++i)
     if (!seen[i]) throw std::runtime_error(path + ": no row for index '" + kRateIndexNames[i] + "'");

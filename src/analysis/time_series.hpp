@@ -2,7 +2,8 @@
 // summaries: the mixing time series (one row per sample) and the fitted
 // rates (one row per index). Formats are documented in docs/analysis.md.
 // Both are written atomically (io/atomic_file) and read back by column name,
-// so added columns do not break old readers.
+// so added columns do not break old readers. The CSV dialect is io's
+// (io/csv_reader, io/csv_writer).
 #pragma once
 #include <string>
 #include <vector>

@@ -1,11 +1,11 @@
 // geometry/grid_cache: voxelised grids kept on disk between runs, keyed by
 // the exact geometry parameters and spacing. A file that is missing,
 // unreadable, of another format version, made from other parameters or
-// whose data fail the checksum is rebuilt, never used.
+// whose data fail the checksum is rebuilt, never used. The files are io
+// array bundles (io/array_bundle), with the bundle layer's checksum.
 #pragma once
 #include <cstdint>
 #include <functional>
-#include <optional>
 #include <string>
 
 #include "geometry/canonical_text.hpp"
@@ -14,7 +14,9 @@
 namespace tumble::geometry {
 
 // Bump when the file layout or the meaning of the stored values changes.
-inline constexpr int grid_cache_format_version = 1;
+// 1: own HDF5 layout, FNV-1a checksum attribute; 2: an io array bundle with
+// Fletcher-32 checksums.
+inline constexpr int grid_cache_format_version = 2;
 
 // FNV-1a, 64 bit (Fowler, Noll, Vo; offset 14695981039346656037, prime
 // 1099511628211): stable across platforms and runs.
@@ -28,19 +30,22 @@ std::string grid_key(const std::string& canonical_params, double spacing);
 std::string grid_cache_path(const std::string& cache_dir, const std::string& canonical_params,
                             double spacing);
 
-// HDF5 file: datasets phi [nz][ny][nx] and grad [nz][ny][nx][3]; root
-// attributes format_version, key_text, origin, spacing, n and checksum
-// (FNV-1a over the 64-bit words of phi then grad). Written through
-// io::write_via_temporary, so a crash leaves no torn file.
+// An array bundle (docs/output-files.md): float64 arrays phi [N, 1] and
+// grad [N, 3] (N = nx ny nz nodes in GridShape order), origin [1, 3]; int64
+// array n [1, 3]; attributes format_version (int64), key_text (string) and
+// spacing (float64). Every array carries a Fletcher-32 checksum per chunk.
+// Written atomically (io::write_bundle_with), without copying the grid.
 void write_grid_file(const SdfGrid& g, const std::string& path, const std::string& key_text);
-// nullopt when the file is missing, unreadable or does not match key_text or
-// its checksum.
-std::optional<SdfGrid> read_grid_file(const std::string& path, const std::string& key_text);
+// Throws std::runtime_error naming the file ("grid cache <path>: ...") when it
+// cannot be read, fails its checksum, is of another format version, does not
+// match key_text or holds arrays that do not fit its shape.
+SdfGrid read_grid_file(const std::string& path, const std::string& key_text);
 
 struct CachedGrid {
   SdfGrid grid;
-  bool built;        // false: loaded from the cache
-  std::string path;  // the cache file
+  bool built;            // false: loaded from the cache
+  std::string path;      // the cache file
+  std::string rejected;  // why an existing cache file was not used; empty if none
 };
 
 // Loads the grid for (canonical_params, spacing) from cache_dir (created if

@@ -1,43 +1,13 @@
-// PNG slices of an SdfGrid (see surface_export.hpp).
-#include <png.h>
-
-#include <csetjmp>
-#include <cstdio>
-#include <stdexcept>
+// PNG slices of an SdfGrid (see surface_export.hpp), written through the
+// one PNG writer of tumble, io/png_file.
+#include <cstddef>
+#include <vector>
 
 #include "core/error.hpp"
 #include "geometry/surface_export.hpp"
-#include "io/atomic_file.hpp"
+#include "io/png_file.hpp"
 
 namespace tumble::geometry {
-namespace {
-
-// libpng reports errors by longjmp; only trivially destructible locals live
-// between setjmp and the calls that may jump. Returns false on failure.
-bool write_rgb_png(std::FILE* f, int width, int height, png_bytep* rows) {
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
-  if (!png) return false;
-  png_infop info = png_create_info_struct(png);
-  if (!info) {
-    png_destroy_write_struct(&png, nullptr);
-    return false;
-  }
-  if (setjmp(png_jmpbuf(png))) {
-    png_destroy_write_struct(&png, &info);
-    return false;
-  }
-  png_init_io(png, f);
-  png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8,
-               PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
-               PNG_FILTER_TYPE_DEFAULT);
-  png_write_info(png, info);
-  png_write_image(png, rows);
-  png_write_end(png, nullptr);
-  png_destroy_write_struct(&png, &info);
-  return true;
-}
-
-}  // namespace
 
 void write_slice_png(const SdfGrid& g, int axis, double position, const std::string& path,
                      int pixels_per_cell) {
@@ -63,7 +33,10 @@ void write_slice_png(const SdfGrid& g, int axis, double position, const std::str
       p[v] = s.origin[v] + (height - r - 0.5) * step;  // row 0 is the top
       phi[static_cast<std::size_t>(r) * width + c] = sample(g, p).phi;
     }
-  std::vector<png_byte> rgb(3 * phi.size());
+  io::RgbImage image;
+  image.width = width;
+  image.height = height;
+  image.rgb.resize(3 * phi.size());
   for (int r = 0; r < height; ++r)
     for (int c = 0; c < width; ++c) {
       const std::size_t at = static_cast<std::size_t>(r) * width + c;
@@ -71,21 +44,13 @@ void write_slice_png(const SdfGrid& g, int axis, double position, const std::str
       // The contour: a pixel whose right or lower neighbour is on the other side.
       const bool edge = (c + 1 < width && (phi[at + 1] > 0.0) != free) ||
                         (r + 1 < height && (phi[at + width] > 0.0) != free);
-      const png_byte colour[3] = {png_byte(edge ? 220 : free ? 255 : 64),
-                                  png_byte(edge ? 30 : free ? 255 : 64),
-                                  png_byte(edge ? 30 : free ? 255 : 64)};
-      for (int ch = 0; ch < 3; ++ch) rgb[3 * at + ch] = colour[ch];
+      const std::uint8_t red = edge ? 220 : free ? 255 : 64;
+      const std::uint8_t green_blue = edge ? 30 : free ? 255 : 64;
+      image.rgb[3 * at + 0] = red;
+      image.rgb[3 * at + 1] = green_blue;
+      image.rgb[3 * at + 2] = green_blue;
     }
-  std::vector<png_bytep> rows(height);
-  for (int r = 0; r < height; ++r) rows[r] = rgb.data() + 3 * static_cast<std::size_t>(r) * width;
-
-  io::write_via_temporary(path, [&](const std::string& tmp) {
-    std::FILE* f = std::fopen(tmp.c_str(), "wb");
-    if (!f) throw std::runtime_error("cannot write " + tmp);
-    const bool ok = write_rgb_png(f, width, height, rows.data());
-    const bool closed = std::fclose(f) == 0;
-    if (!ok || !closed) throw std::runtime_error("libpng could not write " + tmp);
-  });
+  io::write_png(path, image);
 }
 
 }  // namespace tumble::geometry

@@ -1,5 +1,6 @@
 # io: every file tumble writes or reads back (snapshots + XDMF, checkpoint
-# bundles, CSV tables). Host only; all writes go through atomic_file.
+# and grid-cache bundles, CSV tables, PNG pictures). Host only; all writes go
+# through atomic_file.
 set(io_sources
   atomic_file.cpp
   hdf5_file.cpp
@@ -7,6 +8,7 @@ set(io_sources
   xdmf.cpp
   snapshots.cpp
   csv_writer.cpp
-  csv_reader.cpp)
+  csv_reader.cpp
+  png_file.cpp)
 target_sources(tumble_host PRIVATE ${io_sources})
 tumble_host_only(${io_sources})

@@ -61,16 +61,6 @@ const typename Map::mapped_type& find_attribute(const Map& m, const ArrayBundle&
 }
 
 template <class T>
-void write_tables(hdf5::File& file, const std::map<std::string, Table<T>>& arrays, hdf5::Element e,
-                  const hdf5::Filters& filters) {
-  for (const auto& [name, t] : arrays) {
-    check_table(file.label(), name, t);
-    file.write_dataset(name, e, hdf5::Shape{{t.rows(), static_cast<std::size_t>(t.cols)}}, t.values.data(),
-                       filters);
-  }
-}
-
-template <class T>
 Table<T> read_table(const hdf5::File& file, const hdf5::DatasetInfo& info) {
   if (info.shape.dims.size() != 2)
     throw std::runtime_error(file.label() + ": dataset '" + info.name + "' has shape " + info.shape.text() +
@@ -157,15 +147,80 @@ void write_bundle(const std::string& path, const ArrayBundle& bundle, const Bund
   for (const auto& kv : bundle.int64_attributes) claim(attributes, kv.first, "attribute");
   for (const auto& kv : bundle.string_attributes) claim(attributes, kv.first, "attribute");
 
-  const hdf5::Filters filters{options.gzip_level, options.checksum};
+  write_bundle_with(path, options, [&](BundleWriter& w) {
+    auto write_tables = [&](const auto& tables) {
+      for (const auto& [name, t] : tables) {
+        check_table(label, name, t);
+        w.array(name, t.values.data(), t.rows(), t.cols);
+      }
+    };
+    write_tables(bundle.double_arrays);
+    write_tables(bundle.int32_arrays);
+    write_tables(bundle.int64_arrays);
+    for (const auto& [name, v] : bundle.double_attributes) w.attribute(name, v);
+    for (const auto& [name, v] : bundle.int64_attributes) w.attribute(name, v);
+    for (const auto& [name, v] : bundle.string_attributes) w.attribute(name, v);
+  });
+}
+
+void BundleWriter::claim_array(const std::string& name, int cols) {
+  if (name.empty() || name.find('/') != std::string::npos)
+    throw std::runtime_error(file_.label() + ": array name '" + name + "' is empty or contains '/'");
+  if (cols <= 0)
+    throw std::runtime_error(file_.label() + ": array '" + name + "' has " + std::to_string(cols) + " columns");
+  if (!arrays_.insert(name).second)
+    throw std::runtime_error(file_.label() + ": array name '" + name + "' is written twice");
+}
+
+void BundleWriter::claim_attribute(const std::string& name) {
+  if (!attributes_.insert(name).second)
+    throw std::runtime_error(file_.label() + ": attribute name '" + name + "' is written twice");
+}
+
+namespace {
+hdf5::Shape table_shape(std::size_t rows, int cols) { return hdf5::Shape{{rows, static_cast<std::size_t>(cols)}}; }
+}  // namespace
+
+void BundleWriter::array(const std::string& name, const double* values, std::size_t rows, int cols) {
+  claim_array(name, cols);
+  file_.write_dataset(name, hdf5::Element::float64, table_shape(rows, cols), values,
+                      hdf5::Filters{options_.gzip_level, options_.checksum});
+}
+
+void BundleWriter::array(const std::string& name, const std::int32_t* values, std::size_t rows, int cols) {
+  claim_array(name, cols);
+  file_.write_dataset(name, hdf5::Element::int32, table_shape(rows, cols), values,
+                      hdf5::Filters{options_.gzip_level, options_.checksum});
+}
+
+void BundleWriter::array(const std::string& name, const std::int64_t* values, std::size_t rows, int cols) {
+  claim_array(name, cols);
+  file_.write_dataset(name, hdf5::Element::int64, table_shape(rows, cols), values,
+                      hdf5::Filters{options_.gzip_level, options_.checksum});
+}
+
+void BundleWriter::attribute(const std::string& name, double value) {
+  claim_attribute(name);
+  file_.write_attribute(name, value);
+}
+
+void BundleWriter::attribute(const std::string& name, std::int64_t value) {
+  claim_attribute(name);
+  file_.write_attribute(name, value);
+}
+
+void BundleWriter::attribute(const std::string& name, const std::string& value) {
+  claim_attribute(name);
+  file_.write_attribute(name, value);
+}
+
+void write_bundle_with(const std::string& path, const BundleWriteOptions& options,
+                       const std::function<void(BundleWriter&)>& fill) {
+  const std::string label = "bundle " + path;
   write_via_temporary(path, [&](const std::string& tmp) {
     hdf5::File file = hdf5::File::create(tmp, label);
-    write_tables(file, bundle.double_arrays, hdf5::Element::float64, filters);
-    write_tables(file, bundle.int32_arrays, hdf5::Element::int32, filters);
-    write_tables(file, bundle.int64_arrays, hdf5::Element::int64, filters);
-    for (const auto& [name, v] : bundle.double_attributes) file.write_attribute(name, v);
-    for (const auto& [name, v] : bundle.int64_attributes) file.write_attribute(name, v);
-    for (const auto& [name, v] : bundle.string_attributes) file.write_attribute(name, v);
+    BundleWriter writer(file, options);
+    fill(writer);
     file.close();
   });
 }

@@ -9,11 +9,17 @@
 // Array and attribute names are shared between types (one namespace each).
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 namespace tumble::io {
+
+namespace hdf5 {
+class File;
+}
 
 // A row-major table of `cols` columns; rows() = values.size() / cols.
 template <class T>
@@ -68,6 +74,36 @@ struct BundleWriteOptions {
 // either its old content or the complete new bundle.
 void write_bundle(const std::string& path, const ArrayBundle& bundle,
                   const BundleWriteOptions& options = {});
+
+// Writes a bundle array by array from memory the caller keeps, for data too
+// large to copy into an ArrayBundle first (a 1 mm voxel grid of the tote is
+// 0.7 GB). The file is the same as write_bundle's, and so are the checks.
+// Pass exact types: std::int64_t{3}, not 3, for an int64 attribute.
+class BundleWriter {
+ public:
+  // `values` holds rows * cols values, row-major.
+  void array(const std::string& name, const double* values, std::size_t rows, int cols);
+  void array(const std::string& name, const std::int32_t* values, std::size_t rows, int cols);
+  void array(const std::string& name, const std::int64_t* values, std::size_t rows, int cols);
+  void attribute(const std::string& name, double value);
+  void attribute(const std::string& name, std::int64_t value);
+  void attribute(const std::string& name, const std::string& value);
+
+  BundleWriter(hdf5::File& file, const BundleWriteOptions& options) : file_(file), options_(options) {}
+
+ private:
+  void claim_array(const std::string& name, int cols);
+  void claim_attribute(const std::string& name);
+
+  hdf5::File& file_;
+  BundleWriteOptions options_;
+  std::set<std::string> arrays_, attributes_;
+};
+
+// Atomic like write_bundle: `fill` writes into the temporary file; if it
+// throws, the temporary is removed and `path` keeps its old content.
+void write_bundle_with(const std::string& path, const BundleWriteOptions& options,
+                       const std::function<void(BundleWriter&)>& fill);
 
 // Reads every array and attribute. `what` names the file in errors:
 // "checkpoint <path>: cannot open", "checkpoint <path>: dataset 'x' missing".

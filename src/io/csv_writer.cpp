@@ -4,6 +4,7 @@
 
 #include <cerrno>
 #include <charconv>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <stdexcept>
@@ -22,17 +23,43 @@ std::string joined(const std::vector<std::string>& names) {
 
 void check_columns(const std::string& path, const std::vector<std::string>& columns) {
   if (columns.empty()) throw std::runtime_error(path + ": a CSV table needs at least one column");
+  // read_csv trims names and skips lines starting with '#'; a name it would
+  // change could not be found again by resume().
   for (const auto& c : columns)
-    if (c.empty() || c.find_first_of(",\"\r\n") != std::string::npos)
-      throw std::runtime_error(path + ": column name '" + c + "' is empty or holds a comma, quote or line break");
+    if (c.empty() || c.find_first_of(",\"\r\n") != std::string::npos || c.front() == ' ' || c.front() == '\t' ||
+        c.back() == ' ' || c.back() == '\t')
+      throw std::runtime_error(path + ": column name '" + c +
+                               "' is empty, holds a comma, quote or line break, or starts or ends with a blank");
+  if (columns.front().front() == '#')
+    throw std::runtime_error(path + ": first column name '" + columns.front() + "' starts with '#' (a comment)");
 }
 
 }  // namespace
 
 std::string csv_number(double value) {
   char buf[40];
+  // The same text as printf("%.17g") (the standard defines to_chars with a
+  // precision so), without the locale.
   const auto r = std::to_chars(buf, buf + sizeof buf, value, std::chars_format::general, 17);
   return std::string(buf, r.ptr);
+}
+
+std::string csv_finite_number(double value, const std::string& what) {
+  if (!std::isfinite(value)) throw std::invalid_argument(what + " is not finite; refusing to write it");
+  return csv_number(value);
+}
+
+std::string csv_field(const std::string& text) {
+  const bool blank_end = !text.empty() && (text.front() == ' ' || text.front() == '\t' || text.back() == ' ' ||
+                                           text.back() == '\t');
+  const bool comment = !text.empty() && text.front() == '#';
+  if (!blank_end && !comment && text.find_first_of(",\"\n\r") == std::string::npos) return text;
+  std::string out = "\"";
+  for (char c : text) {
+    if (c == '"') out += '"';
+    out += c;
+  }
+  return out + "\"";
 }
 
 CsvWriter::CsvWriter(std::string path, std::vector<std::string> columns)
@@ -67,8 +94,10 @@ CsvWriter CsvWriter::resume(std::string path, std::vector<std::string> columns, 
       throw std::runtime_error(source + ": header '" + joined(old.columns) + "' differs from '" + joined(columns) +
                                "'; cannot continue this table");
     const std::size_t key = old.column_index(key_column);
-    for (const auto& row : old.rows)
-      if (row[key] <= keep_up_to) kept.push_back(row);
+    for (std::size_t r = 0; r < old.rows.size(); ++r) {
+      std::vector<double> row = old.row_numbers(r);
+      if (row[key] <= keep_up_to) kept.push_back(std::move(row));
+    }
   }
   return CsvWriter(std::move(path), std::move(columns), kept);
 }

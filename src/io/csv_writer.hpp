@@ -1,6 +1,9 @@
 // io/csv_writer: numeric tables (mixing index against time, trajectories)
 // as CSV: one header line of column names, then rows of numbers printed
 // with 17 significant digits so that a value read back is the value written.
+// Also the cell formatting (csv_number, csv_field) of the tables written in
+// one piece through io/atomic_file (analysis/time_series). io/csv_reader
+// reads them all.
 //
 // A trajectory grows during a run, so it cannot be written in one call like
 // the other outputs. Rows go to "<path>.partial", flushed after every row
@@ -61,5 +64,12 @@ class CsvWriter {
 // A number as the writer prints it: 17 significant digits, enough for any
 // double to read back bit for bit; "nan", "inf", "-inf" for the others.
 std::string csv_number(double value);
+// The same for the tables that never hold NaN or inf (mixing time series,
+// rates): throws std::invalid_argument naming `what` for such a value.
+std::string csv_finite_number(double value, const std::string& what);
+// A text cell for read_csv: quoted ("" for a quote inside) only when it
+// holds a comma, a quote or a line break, starts or ends with a blank
+// (read_csv trims unquoted cells) or starts with '#'.
+std::string csv_field(const std::string& text);
 
 }  // namespace tumble::io

@@ -6,9 +6,11 @@
 #include <filesystem>
 
 #include "analysis/pattern_picture.hpp"
-#include "analysis/png_file.hpp"
+#include "io/png_file.hpp"
 
 using namespace tumble::analysis;
+using tumble::io::read_png;
+using tumble::io::RgbImage;
 
 namespace {
 

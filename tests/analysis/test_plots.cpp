@@ -7,9 +7,11 @@
 
 #include "analysis/gnuplot_runner.hpp"
 #include "analysis/plots.hpp"
-#include "analysis/png_file.hpp"
+#include "io/png_file.hpp"
 
 using namespace tumble::analysis;
+using tumble::io::read_png;
+using tumble::io::RgbImage;
 
 namespace {
 

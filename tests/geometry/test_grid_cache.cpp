@@ -1,11 +1,15 @@
 // The grid cache: keys, round trips, and what happens to bad files.
 #include <catch2/catch.hpp>
+#include <hdf5.h>
+
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 
 #include "geometry/grid_cache.hpp"
 #include "geometry_fixtures.hpp"
 
+using Catch::Matchers::Contains;
 using namespace tumble::geometry;
 using namespace tumble::geometry::testing;
 
@@ -30,6 +34,35 @@ void overwrite_middle(const std::string& path) {
   f.seekp(static_cast<std::streamoff>(size / 2));
   const std::string junk(64, '\xab');
   f.write(junk.data(), static_cast<std::streamsize>(junk.size()));
+}
+
+// A file in the layout of grid cache format 1 (before the cache moved onto the
+// io bundles): int32 format_version, a 3-element origin attribute and a 3-D
+// phi dataset. Written with the HDF5 C API, as format 1 was.
+void write_format_1_file(const std::string& path) {
+  const hid_t file = H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT);
+  REQUIRE(file >= 0);
+  const int version = 1;
+  const hid_t scalar = H5Screate(H5S_SCALAR);
+  const hid_t va = H5Acreate2(file, "format_version", H5T_NATIVE_INT, scalar, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(va, H5T_NATIVE_INT, &version);
+  H5Aclose(va);
+  const hsize_t three = 3;
+  const hid_t vector = H5Screate_simple(1, &three, nullptr);
+  const double origin[3] = {0, 0, 0};
+  const hid_t oa = H5Acreate2(file, "origin", H5T_NATIVE_DOUBLE, vector, H5P_DEFAULT, H5P_DEFAULT);
+  H5Awrite(oa, H5T_NATIVE_DOUBLE, origin);
+  H5Aclose(oa);
+  const hsize_t dims[3] = {2, 2, 2};
+  const hid_t cube = H5Screate_simple(3, dims, nullptr);
+  const std::vector<double> phi(8, 1.0);
+  const hid_t set = H5Dcreate2(file, "phi", H5T_IEEE_F64LE, cube, H5P_DEFAULT, H5P_DEFAULT, H5P_DEFAULT);
+  H5Dwrite(set, H5T_NATIVE_DOUBLE, H5S_ALL, H5S_ALL, H5P_DEFAULT, phi.data());
+  H5Dclose(set);
+  H5Sclose(cube);
+  H5Sclose(vector);
+  H5Sclose(scalar);
+  REQUIRE(H5Fclose(file) >= 0);
 }
 
 }  // namespace
@@ -91,24 +124,59 @@ TEST_CASE("a corrupted, truncated or foreign cache file is rebuilt, never used",
   const SdfGrid reference = load_or_build_grid(dir, text, spacing, build);
   const std::string path = grid_cache_path(dir, text, spacing);
 
-  overwrite_middle(path);  // inside the data: caught by the checksum
+  const std::string label = "grid cache " + path;
+
+  overwrite_middle(path);  // inside the data: caught by the Fletcher-32 checksum
   CachedGrid again = load_or_build_cached(dir, text, spacing, build);
   CHECK(again.built);
+  CHECK_THAT(again.rejected, Contains(label) && Contains("Fletcher32"));
   CHECK(identical(again.grid, reference));
-  CHECK_FALSE(load_or_build_cached(dir, text, spacing, build).built);  // the rewrite is good
+  const CachedGrid reloaded = load_or_build_cached(dir, text, spacing, build);
+  CHECK_FALSE(reloaded.built);  // the rewrite is good
+  CHECK(reloaded.rejected.empty());
 
   std::filesystem::resize_file(path, std::filesystem::file_size(path) / 3);
   again = load_or_build_cached(dir, text, spacing, build);
   CHECK(again.built);
+  CHECK_THAT(again.rejected, Contains(label + ": cannot open"));
   CHECK(identical(again.grid, reference));
 
   // Same file name, other parameters inside (as after a hash collision).
   write_grid_file(reference, path, "something else");
   again = load_or_build_cached(dir, text, spacing, build);
   CHECK(again.built);
+  CHECK_THAT(again.rejected, Contains(label + ": made from other parameters"));
   CHECK(identical(again.grid, reference));
 
   { std::ofstream(path, std::ios::trunc) << "not hdf5"; }
-  CHECK(load_or_build_cached(dir, text, spacing, build).built);
+  again = load_or_build_cached(dir, text, spacing, build);
+  CHECK(again.built);
+  CHECK_THAT(again.rejected, Contains(label + ": cannot open (not an HDF5 file"));
   CHECK(calls == 5);
+}
+
+TEST_CASE("a grid cache file of an older format is rebuilt, and read_grid_file says why", "[geometry]") {
+  const std::string dir = scratch_dir("cache-old-format");
+  const BaffleParams b;
+  const std::string text = canonical_text(b);
+  const std::string path = grid_cache_path(dir, text, spacing);
+  int calls = 0;
+  write_format_1_file(path);
+  const CachedGrid rebuilt = load_or_build_cached(dir, text, spacing, [&] { return build_baffle(b, calls); });
+  CHECK(rebuilt.built);
+  CHECK(calls == 1);
+  CHECK_THAT(rebuilt.rejected, Contains("grid cache " + path));
+  CHECK_FALSE(load_or_build_cached(dir, text, spacing, [&] { return build_baffle(b, calls); }).built);
+  CHECK(calls == 1);
+
+  // Read directly, each mismatch is an error naming the file.
+  const std::string key_text = grid_key_text(text, spacing);
+  CHECK(identical(read_grid_file(path, key_text), rebuilt.grid));
+  CHECK_THROWS_WITH(read_grid_file(path, key_text + "x"),
+                    Contains("grid cache " + path + ": made from other parameters"));
+  CHECK_THROWS_WITH(read_grid_file(dir + "/missing.h5", key_text), Contains("cannot open: no such file"));
+  SdfGrid torn = rebuilt.grid;
+  torn.phi.pop_back();
+  CHECK_THROWS_AS(write_grid_file(torn, dir + "/torn.h5", key_text), std::invalid_argument);
+  CHECK_FALSE(std::filesystem::exists(dir + "/torn.h5"));
 }

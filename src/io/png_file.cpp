@@ -1,4 +1,4 @@
-#include "analysis/png_file.hpp"
+#include "io/png_file.hpp"
 
 #include <png.h>
 
@@ -7,14 +7,14 @@
 
 #include "io/atomic_file.hpp"
 
-namespace tumble::analysis {
+namespace tumble::io {
 
 void write_png(const std::string& path, const RgbImage& image) {
   if (image.width <= 0 || image.height <= 0 ||
       image.rgb.size() != static_cast<std::size_t>(image.width) * image.height * 3)
     throw std::invalid_argument("PNG " + path + ": pixel buffer does not match " +
                                 std::to_string(image.width) + " x " + std::to_string(image.height));
-  io::write_via_temporary(path, [&](const std::string& tmp) {
+  write_via_temporary(path, [&](const std::string& tmp) {
     png_image png;
     std::memset(&png, 0, sizeof png);
     png.version = PNG_IMAGE_VERSION;
@@ -48,4 +48,4 @@ RgbImage read_png(const std::string& path) {
   return image;
 }
 
-}  // namespace tumble::analysis
+}  // namespace tumble::io

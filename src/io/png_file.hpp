@@ -1,12 +1,13 @@
-// analysis/png_file: 8-bit RGB images to and from PNG through libpng's
-// simplified API (libpng >= 1.6), which reports errors in a return value
-// instead of longjmp, so no C++ object is skipped over by an error.
+// io/png_file: the one PNG writer (and reader) of tumble: 8-bit RGB images
+// through libpng's simplified API (libpng >= 1.6), which reports errors in a
+// return value instead of longjmp, so no C++ object is skipped over by an
+// error. Analysis pattern pictures and geometry slices both write through it.
 #pragma once
 #include <cstdint>
 #include <string>
 #include <vector>
 
-namespace tumble::analysis {
+namespace tumble::io {
 
 struct RgbImage {
   int width = 0;
@@ -20,4 +21,4 @@ void write_png(const std::string& path, const RgbImage& image);
 // Throws std::runtime_error naming the path if it cannot be read.
 RgbImage read_png(const std::string& path);
 
-}  // namespace tumble::analysis
+}  // namespace tumble::io
