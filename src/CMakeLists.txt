@@ -15,7 +15,12 @@ target_compile_definitions(tumble_host PUBLIC ${HDF5_C_DEFINITIONS})
 # survive nvcc_wrapper's quoting in a CUDA build.
 configure_file(${CMAKE_SOURCE_DIR}/cmake/build_config.hpp.in ${TUMBLE_GENERATED_DIR}/tumble/build_config.hpp @ONLY)
 target_include_directories(tumble_host PUBLIC ${TUMBLE_GENERATED_DIR})
-target_compile_options(tumble_host PRIVATE -Wall -Wextra)
+# Warnings (cmake/TumbleWarnings.cmake) as a usage requirement of tumble_host:
+# every target of tumble links it, directly or through tumble_engine (the
+# engine, the tumble executable, tumble_tests, the benchmarks), so all of
+# them compile with -Wall -Wextra, under nvcc_wrapper too.
+include(TumbleWarnings)
+tumble_warnings(tumble_host PUBLIC)
 
 add_library(tumble_engine STATIC)
 target_include_directories(tumble_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${TUMBLE_GENERATED_DIR})
