@@ -1,3 +1,5 @@
+// app/blender_setup: a blender case turned into a Model on the host (see the
+// header): grids, walls, filling, time step, rotation, loading profiles.
 #include "app/blender_setup.hpp"
 
 #include <algorithm>
@@ -70,44 +72,45 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
   return out;
 }
 
-BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::string>& log) {
-  if (!c.blender) throw InputError(c.path + ": not a blender case (no [blender] table)");
-  const auto& b = *c.blender;
-  BlenderWorld world;
-  world.model = config::common_model(c);
-  Model& m = world.model;
-  // Names were resolved (and checked) by the case reader.
-  const int wall_material = b.wall_material_index;
-  const int particle_material = b.particle_material_index;
+namespace {
 
-  VesselGrids grids = make_vessel_grids(c);
+// The vessel (and baffle) grids as rotating walls, with the volumes they give.
+void add_vessel_walls(const config::CaseConfig& c, BlenderWorld& world, std::vector<std::string>& log,
+                      const VesselGrids& grids) {
+  const int wall_material = c.blender->wall_material_index;  // resolved by the case reader
   world.grid_spacing = grid_spacing(c);
   world.free_volume = geometry::free_volume(grids.vessel) - (grids.has_baffle ? geometry::solid_volume(grids.baffle) : 0.0);
   world.closed_form_volume = grids.closed_form_volume;
   world.grid_bytes = geometry::memory_bytes(grids.vessel) + (grids.has_baffle ? geometry::memory_bytes(grids.baffle) : 0);
-  m.walls.push_back(grid_wall(grids.vessel, "vessel", wall_material, true));
-  if (grids.has_baffle) m.walls.push_back(grid_wall(grids.baffle, "baffle", wall_material, false));
+  world.model.walls.push_back(grid_wall(grids.vessel, "vessel", wall_material, true));
+  if (grids.has_baffle) world.model.walls.push_back(grid_wall(grids.baffle, "baffle", wall_material, false));
   log.push_back("geometry: free volume " + std::to_string(world.free_volume * 1e3) + " L from the grid (closed form " +
                 std::to_string(world.closed_form_volume * 1e3) + " L), spacing " +
                 std::to_string(world.grid_spacing * 1e3) + " mm");
+}
 
-  // Particle count: given, or a fill fraction of the free volume as a loose
-  // bed of the case's bulk solid fraction (fill.bed_solid_fraction).
+// Particle count: given, or a fill fraction of the free volume as a loose
+// bed of the case's bulk solid fraction (fill.bed_solid_fraction).
+long particle_count(const config::CaseConfig& c, double free_volume) {
+  const auto& b = *c.blender;
   const double d = b.diameter, pd = b.polydispersity;
   const double mean_volume = M_PI / 6.0 * d * d * d * (1.0 + pd * pd);  // <d^3> of a uniform +-pd spread, to O(pd^2)
-  long count = b.count ? *b.count : static_cast<long>(*b.fill_fraction * world.free_volume * b.bed_solid_fraction / mean_volume);
+  long count = b.count ? *b.count : static_cast<long>(*b.fill_fraction * free_volume * b.bed_solid_fraction / mean_volume);
   if (count < 1) throw InputError(c.sources("fill.count") + " gives no particles");
+  return count;
+}
 
-  // Jittered simple-cubic lattice in the free volume, filled from the bottom;
-  // the bed then settles under gravity.
-  const double d_max = d * (1.0 + pd);
+struct Site {
+  double x, y, z;
+};
+
+// Simple-cubic lattice sites in the free volume, lowest first (z outermost),
+// each at least 0.55 of the largest diameter (plus 2 % of the mean) from the
+// vessel and the baffle.
+std::vector<Site> lattice_sites(const config::BlenderConfig& b, const VesselGrids& grids) {
+  const double d = b.diameter, d_max = d * (1.0 + b.polydispersity);
   const double pitch = 1.08 * d_max;
   const geometry::BoundingBox box = geometry::tote_bounds(b.tote);
-  std::mt19937_64 rng(b.seed);
-  std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  struct Site {
-    double x, y, z;
-  };
   std::vector<Site> sites;
   for (double z = box.lo.z() + 0.5 * pitch; z < box.hi.z(); z += pitch)
     for (double y = box.lo.y() + 0.5 * pitch; y < box.hi.y(); y += pitch)
@@ -121,28 +124,45 @@ BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::st
         }
         sites.push_back({x, y, z});
       }
+  return sites;
+}
+
+// Jittered lattice filled from the bottom; the bed then settles under gravity.
+void fill(const config::CaseConfig& c, BlenderWorld& world, std::vector<std::string>& log, const VesselGrids& grids) {
+  const auto& b = *c.blender;
+  const long count = particle_count(c, world.free_volume);
+  const double d = b.diameter, pd = b.polydispersity;
+  std::mt19937_64 rng(b.seed);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  const std::vector<Site> sites = lattice_sites(b, grids);
   if (static_cast<long>(sites.size()) < count)
     throw InputError(c.sources("fill.count") + " asks for " + std::to_string(count) +
                      " particles but only " + std::to_string(sites.size()) +
                      " fit in the vessel as a loose lattice: lower fill.count / fill.fill_fraction (or the diameter)");
   std::uniform_real_distribution<double> spread(1.0 - pd, 1.0 + pd);
   for (long i = 0; i < count; ++i) {
-    const Site& s = sites[i];  // lowest sites first (z outermost)
+    const Site& s = sites[i];
     ParticleSpec p;
     const double jitter = 0.03 * d;
     p.x = {s.x + jitter * unit(rng), s.y + jitter * unit(rng), s.z + jitter * unit(rng)};
     p.radius = 0.5 * d * (pd > 0 ? spread(rng) : 1.0);
-    p.material = particle_material;
-    m.particles.push_back(p);
+    p.material = b.particle_material_index;  // resolved (and checked) by the case reader
+    world.model.particles.push_back(p);
   }
   log.push_back("filling: " + std::to_string(count) + " particles of " + std::to_string(d * 1e3) + " mm (+-" +
                 std::to_string(pd * 100) + " %)");
+}
 
-  // Time step from the particle-particle and particle-wall contact times.
+// Time step from the particle-particle and particle-wall contact times; the
+// rotation, disabled until the bed has settled.
+void set_time_step_and_rotation(const config::CaseConfig& c, BlenderWorld& world) {
+  const auto& b = *c.blender;
+  Model& m = world.model;
   const laws::TimeStepLimits limits = config::case_time_step_limits(c);
   m.dt = c.time_step ? *c.time_step : limits.recommended;
   const std::string problem = laws::check_time_step(m.dt, limits);
   if (!problem.empty()) throw InputError(c.sources("simulation.time_step") + ": " + problem);
+  const double d_max = b.diameter * (1.0 + b.polydispersity);
   m.skin = c.skin > 0 ? c.skin : 0.2 * d_max;  // 0.2 diameters, as Simulation's default
 
   world.analysis = analysis_frame(c);
@@ -152,6 +172,18 @@ BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::st
   m.rotation.omega = b.rpm * 2.0 * M_PI / 60.0;
   m.rotation.ramp_time = b.ramp_time;
   world.revolution_time = 60.0 / b.rpm;
+}
+
+}  // namespace
+
+BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::string>& log) {
+  if (!c.blender) throw InputError(c.path + ": not a blender case (no [blender] table)");
+  BlenderWorld world;
+  world.model = config::common_model(c);
+  const VesselGrids grids = make_vessel_grids(c);
+  add_vessel_walls(c, world, log, grids);
+  fill(c, world, log, grids);
+  set_time_step_and_rotation(c, world);
   return world;
 }
 

@@ -51,6 +51,90 @@ std::string safe_name(const std::string& s) {
   return out;
 }
 
+// The options of one run of the sweep: the sweep's case and --set values
+// plus this combination's values; `name` receives its directory name.
+RunOptions combination_run(const SweepOptions& o, const std::vector<Axis>& axes, const std::vector<std::size_t>& index,
+                           const std::string& root, std::string& name) {
+  RunOptions run;
+  run.case_path = o.case_path;
+  run.overrides = o.overrides;
+  run.stop_after_revolutions = o.stop_after;
+  for (std::size_t k = 0; k < axes.size(); ++k) {
+    const std::string& value = axes[k].values[index[k]];
+    run.overrides.push_back(axes[k].key + "=" + value);
+    name += (name.empty() ? "" : "_") + safe_name(axes[k].key + "=" + value);
+  }
+  run.out_dir = root + "/" + name;
+  return run;
+}
+
+// Skips a finished run, resumes a checkpointed one, sets an incomplete one
+// aside and starts it again.
+void run_or_resume(RunOptions run, const std::string& name, const std::string& backend) {
+  const RunPaths paths{run.out_dir};
+  if (file_exists(paths.done_marker())) {
+    std::fprintf(stderr, "tumble sweep: %s finished earlier, skipped\n", name.c_str());
+    return;
+  }
+  if (file_exists(paths.checkpoint())) {
+    run.resume = true;
+  } else if (file_exists(run.out_dir)) {
+    const std::string aside = run.out_dir + ".incomplete-" + std::to_string(std::time(nullptr));
+    std::filesystem::rename(run.out_dir, aside);
+    std::fprintf(stderr, "tumble sweep: %s had no checkpoint; moved to %s and started again\n", name.c_str(), aside.c_str());
+  }
+  std::fprintf(stderr, "tumble sweep: run %s%s\n", name.c_str(), run.resume ? " (resuming)" : "");
+  run_case(run, backend);
+}
+
+// The summary table and what the rate plot needs, one finished run at a time.
+struct SweepSummary {
+  std::ostringstream table;
+  std::vector<double> xs;
+  std::vector<analysis::IndexRates> all_rates;
+  bool numeric_first = true;  // the first varied parameter's values are all numbers
+  int finished = 0, total = 0;
+
+  explicit SweepSummary(const std::vector<Axis>& axes) {
+    for (const auto& a : axes) table << a.key << ",";
+    table << "k_full,k_axial,k_radial,m0_full,m0_axial,m0_radial,run_dir\n";
+  }
+
+  void add(const std::vector<Axis>& axes, const std::vector<std::size_t>& index, const std::string& run_dir) {
+    const analysis::IndexRates r = analysis::read_rates_csv(RunPaths{run_dir}.rates());
+    for (std::size_t k = 0; k < axes.size(); ++k) table << axes[k].values[index[k]] << ",";
+    table << r.full.k << "," << r.axial.k << "," << r.radial.k << "," << r.full.m0 << "," << r.axial.m0 << ","
+          << r.radial.m0 << "," << run_dir << "\n";
+    try {
+      xs.push_back(std::stod(axes[0].values[index[0]]));
+    } catch (...) {
+      numeric_first = false;
+    }
+    all_rates.push_back(r);
+    ++finished;
+  }
+
+  void write(const std::string& root, const std::vector<Axis>& axes) const {
+    io::write_file_atomically(root + "/summary.csv", table.str());
+    std::printf("tumble sweep: %d of %d runs finished; summary %s/summary.csv\n", finished, total, root.c_str());
+    if (finished > 0 && numeric_first && axes.size() == 1) {
+      std::string message;
+      if (analysis::plot_rate_vs_parameter(xs, all_rates, axes[0].key, root + "/rates.png", "tumble sweep", &message))
+        std::printf("  plot: %s/rates.png\n", root.c_str());
+      else
+        std::printf("  no plot: %s\n", message.c_str());
+    }
+  }
+};
+
+// Advances `index` to the next combination, the first axis fastest; false
+// after the last one.
+bool next_combination(std::vector<std::size_t>& index, const std::vector<Axis>& axes) {
+  std::size_t k = 0;
+  while (k < axes.size() && ++index[k] == axes[k].values.size()) index[k++] = 0;
+  return k < axes.size();
+}
+
 int run_sweep(const CommonOptions& common) {
   const auto& o = sweep_options;
   std::vector<Axis> axes;
@@ -60,66 +144,15 @@ int run_sweep(const CommonOptions& common) {
   make_directories(root);
 
   std::vector<std::size_t> index(axes.size(), 0);
-  std::ostringstream summary;
-  for (const auto& a : axes) summary << a.key << ",";
-  summary << "k_full,k_axial,k_radial,m0_full,m0_axial,m0_radial,run_dir\n";
-  std::vector<double> xs;
-  std::vector<analysis::IndexRates> all_rates;
-  bool numeric_first = true;
-  int finished = 0, total = 0;
-  for (;;) {
-    ++total;
-    RunOptions run;
-    run.case_path = o.case_path;
-    run.overrides = o.overrides;
-    run.stop_after_revolutions = o.stop_after;
+  SweepSummary summary(axes);
+  do {
+    ++summary.total;
     std::string name;
-    for (std::size_t k = 0; k < axes.size(); ++k) {
-      const std::string& value = axes[k].values[index[k]];
-      run.overrides.push_back(axes[k].key + "=" + value);
-      name += (name.empty() ? "" : "_") + safe_name(axes[k].key + "=" + value);
-    }
-    run.out_dir = root + "/" + name;
-    const RunPaths paths{run.out_dir};
-    if (file_exists(paths.done_marker())) {
-      std::fprintf(stderr, "tumble sweep: %s finished earlier, skipped\n", name.c_str());
-    } else {
-      if (file_exists(paths.checkpoint())) {
-        run.resume = true;
-      } else if (file_exists(run.out_dir)) {
-        const std::string aside = run.out_dir + ".incomplete-" + std::to_string(std::time(nullptr));
-        std::filesystem::rename(run.out_dir, aside);
-        std::fprintf(stderr, "tumble sweep: %s had no checkpoint; moved to %s and started again\n", name.c_str(), aside.c_str());
-      }
-      std::fprintf(stderr, "tumble sweep: run %s%s\n", name.c_str(), run.resume ? " (resuming)" : "");
-      run_case(run, common.backend);
-    }
-    if (file_exists(paths.rates())) {
-      const analysis::IndexRates r = analysis::read_rates_csv(paths.rates());
-      for (std::size_t k = 0; k < axes.size(); ++k) summary << axes[k].values[index[k]] << ",";
-      summary << r.full.k << "," << r.axial.k << "," << r.radial.k << "," << r.full.m0 << "," << r.axial.m0 << ","
-              << r.radial.m0 << "," << run.out_dir << "\n";
-      try {
-        xs.push_back(std::stod(axes[0].values[index[0]]));
-      } catch (...) {
-        numeric_first = false;
-      }
-      all_rates.push_back(r);
-      ++finished;
-    }
-    std::size_t k = 0;
-    while (k < axes.size() && ++index[k] == axes[k].values.size()) index[k++] = 0;
-    if (k == axes.size()) break;
-  }
-  io::write_file_atomically(root + "/summary.csv", summary.str());
-  std::printf("tumble sweep: %d of %d runs finished; summary %s/summary.csv\n", finished, total, root.c_str());
-  if (finished > 0 && numeric_first && axes.size() == 1) {
-    std::string message;
-    if (analysis::plot_rate_vs_parameter(xs, all_rates, axes[0].key, root + "/rates.png", "tumble sweep", &message))
-      std::printf("  plot: %s/rates.png\n", root.c_str());
-    else
-      std::printf("  no plot: %s\n", message.c_str());
-  }
+    const RunOptions run = combination_run(o, axes, index, root, name);
+    run_or_resume(run, name, common.backend);
+    if (file_exists(RunPaths{run.out_dir}.rates())) summary.add(axes, index, run.out_dir);
+  } while (next_combination(index, axes));
+  summary.write(root, axes);
   return 0;
 }
 }  // namespace

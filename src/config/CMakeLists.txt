@@ -12,6 +12,7 @@ set(config_sources
   case_bodies.cpp
   case_blender.cpp
   placement_checks.cpp
-  model_builder.cpp)
+  model_builder.cpp
+  case_diff.cpp)
 target_sources(tumble_host PRIVATE ${config_sources})
 tumble_host_only(${config_sources})

@@ -13,3 +13,6 @@ foreach(i RANGE ${last})
   configure_file(${file}.in ${file} COPYONLY)
   target_sources(tumble_engine PRIVATE ${file})
 endforeach()
+# make_engine: the Engine interface (engine.hpp, plain) over Simulation<Space>
+# for the backend a run names.
+target_sources(tumble_engine PRIVATE engine_factory.cpp)

@@ -11,6 +11,14 @@ target_sources(tumble_tests PRIVATE ${config_test_sources})
 tumble_host_only(${config_test_sources})
 # --- end config --------------------------------------------------------------
 
+# --- run plumbing: event schedule, run phase, --resume case diff ([unit]) ---
+set(run_test_sources
+  event_schedule_test.cpp
+  run_phase_test.cpp
+  case_diff_test.cpp)
+target_sources(tumble_tests PRIVATE ${run_test_sources})
+tumble_host_only(${run_test_sources})
+
 # --- the contact law on plain numbers ([unit], no Kokkos) --------------------
 set(law_test_sources contact_law_test.cpp)
 target_sources(tumble_tests PRIVATE ${law_test_sources})

@@ -1,0 +1,267 @@
+// app/blender_run: the phases of a blender study (see the header). Each phase
+// is one member of BlenderRun; the Phase recorded in every checkpoint says
+// where a resumed run picks up.
+#include "app/blender_run.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <iostream>
+#include <optional>
+
+#include "analysis/mixing_rate.hpp"
+#include "analysis/plots.hpp"
+#include "analysis/time_series.hpp"
+#include "app/blender_pictures.hpp"
+#include "app/checkpoint_file.hpp"
+#include "app/event_schedule.hpp"
+#include "app/interrupt.hpp"
+#include "app/progress.hpp"
+#include "app/run_phase.hpp"
+#include "core/error.hpp"
+#include "io/atomic_file.hpp"
+#include "io/snapshots.hpp"
+
+namespace tumble::app {
+namespace {
+
+io::SnapshotFrame make_frame(const HostParticles& h, const std::vector<std::array<double, 3>>& body, double time,
+                             double revolutions, long step) {
+  io::SnapshotFrame f;
+  f.time = time;
+  f.revolutions = revolutions;
+  f.step = step;
+  f.n = h.n;
+  f.position = h.x;
+  f.velocity = h.v;
+  f.angular_velocity = h.w;
+  f.radius = h.radius;
+  f.species = h.species;
+  f.id.assign(h.id.begin(), h.id.end());
+  f.position_body.reserve(3 * body.size());
+  for (const auto& p : body) f.position_body.insert(f.position_body.end(), p.begin(), p.end());
+  return f;
+}
+
+// The last revolution this invocation runs to: --stop-after cuts the study short.
+double end_revolution(const RunOptions& o, const config::BlenderConfig& b) {
+  return o.stop_after_revolutions >= 0 ? std::min(o.stop_after_revolutions, b.revolutions) : b.revolutions;
+}
+
+class BlenderRun {
+ public:
+  BlenderRun(Engine& engine, const RunOptions& o, const config::CaseConfig& c, const BlenderWorld& world,
+             const RunPaths& paths)
+      : engine_(engine), o_(o), c_(c), b_(*c.blender), world_(world), paths_(paths),
+        events_({b_.analysis_interval, b_.snapshot_interval, b_.checkpoint_interval}, picture_revolutions(b_),
+                end_revolution(o, b_)) {
+    progress_.case_text = c.text;
+    progress_.backend = engine.backend();
+  }
+
+  int run() {
+    InterruptGuard guard;
+    if (o_.resume || !o_.settled_from.empty()) continue_from_checkpoint();
+    if (phase_ == Phase::settling) settle();
+    if (phase_ == Phase::settled) colour_bed();
+    start_rotation();
+    rotate();
+    if (events_.end() < b_.revolutions) {
+      std::cout << "tumble: stopped after " << events_.end() << " revolutions as asked; continue with --resume\n";
+      return 0;
+    }
+    return finish();
+  }
+
+ private:
+  Engine& engine_;
+  const RunOptions& o_;
+  const config::CaseConfig& c_;
+  const config::BlenderConfig& b_;
+  const BlenderWorld& world_;
+  const RunPaths& paths_;
+  const EventSchedule events_;
+  Phase phase_ = Phase::settling;
+  RunProgress progress_;
+  std::string last_checkpoint_ = "none yet";  // named in every report of a stopped run
+  std::vector<analysis::MixingSample> samples_;
+  RotationSchedule rotation_;
+  std::optional<io::SnapshotSeries> snapshots_;
+
+  void save(const std::string& path) {
+    progress_.phase = phase_name(phase_);
+    write_checkpoint(path, engine_.checkpoint(), progress_);
+    last_checkpoint_ = path + " (t = " + format_number("%.6g", engine_.time()) + " s)";
+  }
+
+  // A lost particle or NaN found while stepping stops the run with the last
+  // checkpoint named, so the user knows where to go back to.
+  template <class Action>
+  void guarded(Action&& action) {
+    try {
+      action();
+    } catch (const RunAborted& e) {
+      throw RunAborted(std::string(e.what()) + "; last checkpoint: " + last_checkpoint_);
+    }
+  }
+  void step(long n) { guarded([&] { engine_.run_steps(n); }); }
+  void checked() { guarded([&] { engine_.check_health(); }); }
+
+  double revolutions() const { return rotation_.angle_at(engine_.time()) / (2.0 * M_PI); }
+
+  void continue_from_checkpoint();
+  void settle();
+  void colour_bed();
+  void start_rotation();
+  void rotate();
+  void step_to(double target);
+  void observe(double n_rev, bool force_all);
+  int finish();
+};
+
+// --resume continues the run's own checkpoint (and its mixing samples);
+// --from-settled starts a new run from another run's settled bed.
+void BlenderRun::continue_from_checkpoint() {
+  RunProgress saved;
+  const std::string from = o_.resume ? paths_.checkpoint() : o_.settled_from;
+  const SimulationCheckpoint cp = read_checkpoint(from, saved);
+  engine_.restore(cp);
+  phase_ = parse_phase(saved.phase, from);
+  progress_.rotation_start = saved.rotation_start;
+  last_checkpoint_ = from;
+  if (o_.resume && file_exists(paths_.mixing())) samples_ = analysis::read_time_series_csv(paths_.mixing());
+  if (!o_.quiet)
+    std::cerr << "tumble: continuing from " << from << " (t = " << engine_.time() << " s, phase " << saved.phase << ")\n";
+}
+
+// Settles with the vessel at rest until the bed is quiet (mean kinetic
+// energy per particle below settle_energy, after a first 0.05 s) or
+// settle_time has passed, in chunks of 0.01 s.
+void BlenderRun::settle() {
+  const long chunk = std::max(1L, std::lround(0.01 / engine_.dt()));
+  Progress settling(b_.settle_time, "s settling");
+  while (engine_.time() < b_.settle_time) {
+    step(chunk);
+    checked();
+    const double mean_energy = engine_.kinetic_energy() / engine_.particle_count();
+    if (!o_.quiet) settling.update(engine_.time(), "mean kinetic energy " + format_number("%.3g", mean_energy) + " J");
+    if (mean_energy < b_.settle_energy && engine_.time() > 0.05) break;
+    if (interrupted()) {
+      save(paths_.checkpoint());
+      throw RunAborted("interrupted while settling at t = " + format_number("%.4g", engine_.time()) +
+                       " s; checkpoint " + paths_.checkpoint() + " written; continue with --resume");
+    }
+  }
+  settling.finish();
+  phase_ = Phase::settled;
+  save(paths_.settled());
+}
+
+// Colours the settled bed by the loading profile, in the body frame, which
+// at rest is the lab frame; the rotation starts now.
+void BlenderRun::colour_bed() {
+  const HostParticles h = engine_.download();
+  const RotationSchedule& r = world_.model.rotation;
+  std::vector<std::array<double, 3>> by_id(h.n);
+  const auto body = to_body_frame(h.x, Mat3{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}}, r.centre);
+  for (int i = 0; i < h.n; ++i) by_id[h.id[i]] = body[i];
+  engine_.set_species_by_id(loading_species(b_.loading, by_id, r.axis, r.centre, b_.seed));
+  phase_ = Phase::rotating;
+  progress_.rotation_start = engine_.time();
+  if (!o_.quiet)
+    std::cerr << "tumble: settled at t = " << engine_.time() << " s; loading '" << b_.loading << "', rotating\n";
+}
+
+// Turns the body from rotation_start on, and opens the picture folder and
+// the snapshot series (continued on --resume from the checkpoint's step).
+void BlenderRun::start_rotation() {
+  rotation_ = world_.model.rotation;
+  rotation_.enabled = true;
+  rotation_.start_time = progress_.rotation_start;
+  engine_.set_rotation(rotation_);
+  make_directories(paths_.pictures());
+  if (o_.resume) snapshots_.emplace(io::SnapshotSeries::reopen(paths_.snapshots(), "particles", engine_.step_count()));
+  else snapshots_.emplace(paths_.snapshots());
+}
+
+// Steps from event to event until the end, observing and checkpointing at each.
+void BlenderRun::rotate() {
+  if (!o_.resume) observe(0.0, true);
+  Progress progress(b_.revolutions, "revolutions");
+  const auto wall_start = std::chrono::steady_clock::now();
+  const long steps_start = engine_.step_count();
+  while (!events_.finished(revolutions())) {
+    const double target = events_.next_after(revolutions());
+    step_to(target);
+    if (interrupted()) {
+      save(paths_.checkpoint());
+      throw RunAborted("interrupted at " + format_number("%.4g", revolutions()) + " revolutions; checkpoint " +
+                       paths_.checkpoint() + " written; continue with --resume");
+    }
+    checked();
+    observe(target, false);
+    if (events_.checkpoint_due(target)) save(paths_.checkpoint());
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+    const double rate = seconds > 0 ? double(engine_.step_count() - steps_start) * engine_.particle_count() / seconds : 0.0;
+    if (!o_.quiet) progress.update(target, format_number("%.3g particle-steps/s", rate));
+  }
+  progress.finish();
+}
+
+// Steps until the body has turned to `target`. The chunk is the whole way at
+// the current speed (at least 5 % of full speed, for the ramp from rest), at
+// most 2000 steps, so the last step lands on or just past the target and one
+// step beyond is never taken.
+void BlenderRun::step_to(double target) {
+  while (revolutions() < target - 1e-9) {
+    const double speed = std::max(engine_.body_motion().omega, 0.05 * rotation_.omega) / (2.0 * M_PI);
+    const long steps = std::max(1L, static_cast<long>(std::floor((target - revolutions()) / (speed * engine_.dt()))));
+    step(std::min(steps, 2000L));
+    if (interrupted()) break;
+  }
+}
+
+// The outputs due at `n_rev` (all of them with force_all, at the start).
+void BlenderRun::observe(double n_rev, bool force_all) {
+  const HostParticles h = engine_.download();
+  const auto body = to_body_frame(h.x, engine_.body_motion().rotation, world_.model.rotation.centre);
+  if (force_all || events_.analysis_due(n_rev)) {
+    samples_.push_back(mixing_sample(body, h.species, world_.analysis, n_rev, engine_.time()));
+    analysis::write_time_series_csv(paths_.mixing(), samples_);
+  }
+  if (force_all || events_.snapshot_due(n_rev))
+    snapshots_->append(make_frame(h, body, engine_.time(), n_rev, engine_.step_count()));
+  if (events_.pictures_due(n_rev) > 0) write_pictures(body, h, world_.model.rotation, b_, n_rev, paths_.pictures());
+}
+
+// The study's results: rates, curves, the DONE marker and the summary.
+int BlenderRun::finish() {
+  const analysis::IndexRates rates = analysis::fit_index_rates(samples_);
+  analysis::write_rates_csv(paths_.rates(), rates);
+  std::string message;
+  const bool plotted = analysis::plot_mixing_curves(samples_, paths_.curves(), "tumble: " + c_.path, &message, rates);
+  io::write_file_atomically(paths_.done_marker(), "finished at t = " + format_number("%.9g", engine_.time()) + " s\n");
+  std::cout << "tumble: " << engine_.particle_count() << " particles, " << b_.revolutions << " revolutions on "
+            << engine_.backend() << "\n"
+            << "  mixing rate k per revolution: full " << analysis::rate_summary(rates.full) << ", axial "
+            << analysis::rate_summary(rates.axial) << ", radial " << analysis::rate_summary(rates.radial) << "\n"
+            << "  time series: " << paths_.mixing() << "\n  rates:       " << paths_.rates() << "\n"
+            << "  curves:      " << (plotted ? paths_.curves() : "(not plotted: " + message + ")") << "\n"
+            << "  pictures:    " << paths_.pictures() << "/\n  snapshots:   " << snapshots_->xdmf_path()
+            << " (open in ParaView)\n  checkpoint:  " << paths_.checkpoint() << "\n";
+  return 0;
+}
+
+}  // namespace
+
+void print_setup_log(const RunOptions& o, const std::vector<std::string>& log) {
+  if (o.quiet) return;
+  for (const auto& line : log) std::cerr << "tumble: " << line << "\n";
+}
+
+int run_blender(Engine& engine, const RunOptions& o, const config::CaseConfig& c, const BlenderWorld& world,
+                const RunPaths& paths) {
+  return BlenderRun(engine, o, c, world, paths).run();
+}
+
+}  // namespace tumble::app

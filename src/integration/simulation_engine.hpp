@@ -1,0 +1,64 @@
+// integration/simulation_engine: the Engine interface over a
+// Simulation<Space>, by forwarding only: the adapter adds no state of its own,
+// so a run through it is bitwise the run of the Simulation. Included only by
+// engine_factory.cpp, which instantiates it once per enabled backend.
+#pragma once
+#include <Kokkos_Core.hpp>
+
+#include "core/backend.hpp"
+#include "integration/engine.hpp"
+#include "integration/simulation.hpp"
+
+namespace tumble {
+
+template <class Space>
+class SimulationEngine final : public Engine {
+ public:
+  explicit SimulationEngine(const Model& model) : sim_(model) {}
+
+  void run_steps(long count) override { sim_.run_steps(count); }
+  double time() const override { return sim_.time(); }
+  long step_count() const override { return sim_.step_count(); }
+  double dt() const override { return sim_.dt(); }
+  int particle_count() const override { return sim_.particle_count(); }
+  EngineCounters counters() const override {
+    const auto& c = sim_.counters();
+    return {c.steps, c.list_builds, c.reorders};
+  }
+  BodyMotion body_motion() const override { return sim_.body_motion(); }
+
+  HostParticles download() const override { return sim_.download(); }
+  SimulationCheckpoint checkpoint() const override { return sim_.checkpoint(); }
+  void restore(const SimulationCheckpoint& c) override { sim_.restore(c); }
+
+  void set_rotation(const RotationSchedule& r) override { sim_.set_rotation(r); }
+  void set_species_by_id(const std::vector<int>& species_of_id) override { sim_.set_species_by_id(species_of_id); }
+  void rebuild_now(bool reorder) override { sim_.rebuild_now(reorder); }
+  void scale_velocities(double factor) override { sim_.scale_velocities(factor); }
+
+  double kinetic_energy() const override { return sim_.kinetic_energy(); }
+  double max_overlap() const override { return sim_.max_overlap(); }
+  void check_health() const override { sim_.check_health(); }
+
+  std::size_t device_bytes() const override { return sim_.device_bytes(); }
+  int neighbour_entries() const override { return sim_.neighbour_entries(); }
+  std::vector<std::array<std::int64_t, 2>> neighbour_pairs() const override { return sim_.neighbour_pairs(); }
+  ForceProfile profile_forces(int repeats) override {
+    const auto t = sim_.profile_forces(repeats);
+    return {t.pair_seconds, t.wall_seconds, t.build_seconds};
+  }
+
+  void time_phases(bool on) override { sim_.time_phases(on); }
+  PhaseTimes phase_times() const override { return sim_.phase_times(); }
+
+  std::string backend() const override { return backend_name<Space>(); }
+  std::string device() const override { return Space::name(); }
+
+  // For device tests that need the Simulation itself.
+  Simulation<Space>& simulation() { return sim_; }
+
+ private:
+  Simulation<Space> sim_;
+};
+
+}  // namespace tumble
