@@ -1,7 +1,8 @@
 # geometry: host-side solids (exact signed distances), the tote blender and
 # baffle shapes, voxelisation into signed-distance grids, the grid cache and
-# pictures of grids. Host only (Eigen, HDF5, libpng, OpenMP; never Kokkos);
-# grid_sampling.hpp is the one header device code includes.
+# pictures of grids. Host only (Eigen, OpenMP; never Kokkos); the cache files
+# and slice PNGs go through io/ (array bundles, png_file). grid_sampling.hpp
+# is the one header device code includes.
 set(geometry_sources
   solid_primitives.cpp
   convex_polyhedron.cpp
