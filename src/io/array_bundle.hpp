@@ -1,7 +1,9 @@
 // io/array_bundle: a named set of 2-D arrays and scalar attributes, stored as
 // one HDF5 file. Checkpoints are bundles: the engine puts in every particle
 // array, the contact history and the step and time, and a restart reads them
-// back bit for bit (no type or layout conversions anywhere on the way).
+// back bit for bit (no type or layout conversions anywhere on the way). The
+// grid cache files (geometry/grid_cache) are bundles too, written with
+// BundleWriter straight from the grid and checked with Fletcher-32.
 //
 // File layout: one dataset per array on the root group, shape [rows, cols],
 // float64 / int32 / int64 little-endian; one scalar attribute on the root
