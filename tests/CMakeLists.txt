@@ -9,11 +9,21 @@ foreach(part unit physics geometry blender analysis io)
 endforeach()
 
 # Each tag is its own CTest entry, so ctest -j spreads them and a report
-# names the area that failed.
+# names the area that failed. tag_exclude_<tag> leaves tests out of an
+# entry that run under one of their own.
+set(tag_exclude_analysis "~*plot is written*")
 foreach(tag unit physics geometry blender analysis io)
-  add_test(NAME ${tag} COMMAND tumble_tests "[${tag}]" --order lex)
+  add_test(NAME ${tag} COMMAND tumble_tests "[${tag}]${tag_exclude_${tag}}" --order lex)
   set_tests_properties(${tag} PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false")
 endforeach()
+
+# The plot tests need gnuplot; without it they WARN and return, which would
+# count as passed. Their own entry is reported as skipped when that warning
+# is printed (gnuplot missing at configure time), and fails if no test
+# matches the name any more (--warn NoTests).
+add_test(NAME analysis_plots COMMAND tumble_tests "*plot is written*" --order lex --warn NoTests)
+set_tests_properties(analysis_plots PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false"
+                     SKIP_REGULAR_EXPRESSION "plot test skipped")
 
 # Thread-count independence: the same pour at 1 and 2 OpenMP threads.
 # (--kokkos-threads became --kokkos-num-threads in Kokkos 3.7.)
@@ -31,4 +41,5 @@ if("OPENMP" IN_LIST Kokkos_DEVICES)
   set_tests_properties(threads_compare PROPERTIES FIXTURES_REQUIRED threads_states)
 endif()
 add_subdirectory(cli)
+add_subdirectory(docs)
 add_subdirectory(plain_headers)

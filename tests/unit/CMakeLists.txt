@@ -19,7 +19,7 @@ set(run_test_sources
 target_sources(tumble_tests PRIVATE ${run_test_sources})
 tumble_host_only(${run_test_sources})
 
-# --- the contact law on plain numbers ([unit], no Kokkos) --------------------
-set(law_test_sources contact_law_test.cpp)
+# --- the contact law on plain numbers, every file in cases/ ([unit], host) ---
+set(law_test_sources contact_law_test.cpp case_files_test.cpp)
 target_sources(tumble_tests PRIVATE ${law_test_sources})
 tumble_host_only(${law_test_sources})

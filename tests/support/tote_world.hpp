@@ -1,0 +1,35 @@
+// tests/support/tote_world: a small blender Model built from the geometry
+// library directly (no case file, no app/ set-up): the default 14-L tote of
+// SPEC.md section 2 voxelised into a rotating grid wall, optionally the
+// default five-bladed baffle as a second one, and beads on a jittered lattice
+// from the outlet up. Also the exact distances of the same solids, for
+// checks that must not trust the grid. Plain header (no Eigen, no Kokkos):
+// the implementation, tote_world.cpp, is host-only.
+#pragma once
+#include <vector>
+
+#include "core/vec3.hpp"
+#include "model/model.hpp"
+
+namespace tumble::test {
+
+struct ToteWorld {
+  Model model;             // walls[0] the vessel, walls[1] the baffle (if any); rotation set, not enabled
+  double revolution_time;  // s
+};
+
+// count beads of the given diameter (soft glass, SPEC.md section 3, e = 0.9,
+// mu_s 0.3, mu_r 0.01), the axis offset 30 degrees about z through the bin
+// centre at mid-height (SPEC.md section 2), turning at rpm after a 0.2 s
+// ramp. Grids of the given spacing, cached in the process.
+ToteWorld tote_world(int count, double diameter, bool baffle, double rpm, double spacing);
+
+// Exact signed distance (geometry/solid.hpp, host) of body-frame points to
+// the tote's walls and to the default baffle: positive in the free volume.
+struct Clearance {
+  double vessel;
+  double baffle;  // 1e3 m when there is no baffle
+};
+std::vector<Clearance> exact_clearance(const std::vector<Vec3>& body_points, bool baffle);
+
+}  // namespace tumble::test
