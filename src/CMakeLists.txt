@@ -24,7 +24,7 @@ tumble_warnings(tumble_host PUBLIC)
 
 add_library(tumble_engine STATIC)
 target_include_directories(tumble_engine PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${TUMBLE_GENERATED_DIR})
-target_link_libraries(tumble_engine PUBLIC tumble_host Kokkos::kokkos CLI11::CLI11)
+target_link_libraries(tumble_engine PUBLIC tumble_host Kokkos::kokkos CLI11::CLI11 nlohmann_json::nlohmann_json)
 
 foreach(stage core model config particles laws contacts walls geometry integration analysis io app)
   add_subdirectory(${stage})

@@ -33,6 +33,7 @@ Command register_calibrate(CLI::App& app);
 Command register_geometry(CLI::App& app);
 Command register_sweep(CLI::App& app);
 Command register_analyze(CLI::App& app);
+Command register_bench(CLI::App& app);
 
 void register_commands(CLI::App& app, CommonOptions& common);
 int dispatch(CLI::App& app, const CommonOptions& common);

@@ -17,6 +17,7 @@ void register_commands(CLI::App& app, CommonOptions&) {
   registry().push_back(register_analyze(app));
   registry().push_back(register_geometry(app));
   registry().push_back(register_calibrate(app));
+  registry().push_back(register_bench(app));
 }
 
 int dispatch(CLI::App&, const CommonOptions& common) {

@@ -105,6 +105,10 @@ void CaseDocument::apply_override(const std::string& text) {
   }
   const std::string& last = parts.back();
   if (toml::table* t = cur->as_table()) {
+    // [fill] count and fill_fraction are two ways to say one thing: setting
+    // one on the command line replaces the file's other.
+    if (parts.size() == 2 && parts[0] == "fill" && (last == "count" || last == "fill_fraction"))
+      t->erase(last == "count" ? "fill_fraction" : "count");
     value.visit([&](auto& v) { t->insert_or_assign(last, std::move(v)); });
   } else if (toml::array* a = cur->as_array()) {
     if (!is_index(last) || std::stoul(last) >= a->size())

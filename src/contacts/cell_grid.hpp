@@ -42,15 +42,21 @@ class CellGrid {
   // cell_size must be at least the largest interaction cutoff (2 R_max + skin).
   void bin(const ParticleState<Space>& p, double cell_size) {
     const int n = p.n;
-    const auto x = p.x;
+    const auto x = p.pos;
+    // One min-max reduction per axis (each one waits for the device).
     double lo[3], hi[3];
     for (int k = 0; k < 3; ++k) {
+      Kokkos::MinMaxScalar<double> range;
       Kokkos::parallel_reduce(
-          "tumble::CellGrid::bounds_min", Kokkos::RangePolicy<Space>(0, n),
-          KOKKOS_LAMBDA(int i, double& m) { m = x(i, k) < m ? x(i, k) : m; }, Kokkos::Min<double>(lo[k]));
-      Kokkos::parallel_reduce(
-          "tumble::CellGrid::bounds_max", Kokkos::RangePolicy<Space>(0, n),
-          KOKKOS_LAMBDA(int i, double& m) { m = x(i, k) > m ? x(i, k) : m; }, Kokkos::Max<double>(hi[k]));
+          "tumble::CellGrid::bounds", Kokkos::RangePolicy<Space>(0, n),
+          KOKKOS_LAMBDA(int i, Kokkos::MinMaxScalar<double>& m) {
+            const double u = x(i, k);
+            if (u < m.min_val) m.min_val = u;
+            if (u > m.max_val) m.max_val = u;
+          },
+          Kokkos::MinMax<double>(range));
+      lo[k] = range.min_val;
+      hi[k] = range.max_val;
     }
     double size = cell_size;
     // A grid much larger than the particle count means particles far apart

@@ -14,12 +14,17 @@
 // rows are short), so history survives rebuilds and particle re-ordering.
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
+#include <type_traits>
 #include <utility>
 
 #include "model/accumulation.hpp"
 #include "contacts/cell_grid.hpp"
 #include "particles/particle_state.hpp"
+#include "particles/state_arrays.hpp"
 
 namespace tumble {
 
@@ -28,8 +33,7 @@ namespace tumble {
 // cell by index.
 template <class Space>
 struct CandidateScan {
-  Kokkos::View<double* [3], Space> x;
-  Kokkos::View<double*, Space> radius;
+  typename ParticleState<Space>::Records pos;  // x, y, z, radius
   double skin;
   CellGridShape g;
   Kokkos::View<int*, Space> start, members, cell_of;
@@ -38,7 +42,7 @@ struct CandidateScan {
   KOKKOS_INLINE_FUNCTION void operator()(int i, Take&& take) const {
     const int c = cell_of(i);
     const int cx = c % g.n[0], cy = (c / g.n[0]) % g.n[1], cz = c / (g.n[0] * g.n[1]);
-    const double xi = x(i, 0), yi = x(i, 1), zi = x(i, 2), ri = radius(i);
+    const double xi = pos(i, 0), yi = pos(i, 1), zi = pos(i, 2), ri = pos(i, 3);
     for (int dz = -1; dz <= 1; ++dz) {
       const int z = cz + dz;
       if (z < 0 || z >= g.n[2]) continue;
@@ -52,8 +56,8 @@ struct CandidateScan {
           for (int a = start(cell); a < start(cell + 1); ++a) {
             const int j = members(a);
             if (j == i) continue;
-            const double ddx = x(j, 0) - xi, ddy = x(j, 1) - yi, ddz = x(j, 2) - zi;
-            const double cut = ri + radius(j) + skin;
+            const double ddx = pos(j, 0) - xi, ddy = pos(j, 1) - yi, ddz = pos(j, 2) - zi;
+            const double cut = ri + pos(j, 3) + skin;
             if (ddx * ddx + ddy * ddy + ddz * ddz < cut * cut) take(j);
           }
         }
@@ -66,32 +70,25 @@ template <class Space>
 class NeighbourList {
  public:
   using Ints = Kokkos::View<int*, Space>;
-  using Vectors = Kokkos::View<double* [3], Space>;
+  using Vectors = Kokkos::View<double* [3], Kokkos::LayoutRight, Space>;
 
-  Ints offsets;    // n + 1
-  Ints partners;   // entries
-  Vectors history; // tangential displacement per entry
+  Ints offsets;     // n + 1
+  Ints partners;    // entries (capacity may be larger)
+  Vectors history;  // tangential displacement per entry, seen from the row's particle
   Vectors x_at_build;
+  Kokkos::View<int, Space> stale;  // 1 once a particle moved more than skin / 2 since the build
   double skin = 0.0;
   int entries = 0;
   long builds = 0;
 
-  // Largest squared displacement since the last build: the list stays valid
-  // while every particle moved less than half the skin.
-  bool needs_rebuild(const ParticleState<Space>& p) const {
-    if (builds == 0 || static_cast<int>(x_at_build.extent(0)) != p.n) return true;
-    const auto x = p.x;
-    const auto x0 = x_at_build;
-    double max2 = 0.0;
-    Kokkos::parallel_reduce(
-        "tumble::NeighbourList::displacement", Kokkos::RangePolicy<Space>(0, p.n),
-        KOKKOS_LAMBDA(int i, double& m) {
-          const double dx = x(i, 0) - x0(i, 0), dy = x(i, 1) - x0(i, 1), dz = x(i, 2) - x0(i, 2);
-          const double d2 = dx * dx + dy * dy + dz * dz;
-          m = d2 > m ? d2 : m;
-        },
-        Kokkos::Max<double>(max2));
-    return 4.0 * max2 > skin * skin;
+  // The list stays valid while every particle moved less than half the skin
+  // since the build. The integrator sets `stale` (integration/velocity_verlet:
+  // advance); reading it is the one wait for the device in a step.
+  bool needs_rebuild(int n) const {
+    if (builds == 0 || static_cast<int>(x_at_build.extent(0)) != n) return true;
+    int flag = 0;
+    Kokkos::deep_copy(flag, stale);
+    return flag != 0;
   }
 
   // Step 1 of a rebuild, before any re-ordering: remember the list by ids.
@@ -100,13 +97,12 @@ class NeighbourList {
     if (!old_.valid) return;
     const int n = p.n;
     // The current offsets and history become the kept ones by a swap (no
-    // copy); only the partners' ids are written. Buffers grow by a fifth
-    // when too small.
+    // copy); only the partners' ids are written. All buffers are kept from
+    // build to build and grow by a fifth when too small: a device
+    // allocation and free costs more than the rest of a rebuild on a GPU.
     std::swap(offsets, old_.offsets);
     std::swap(history, old_.history);
-    if (static_cast<int>(old_.partner_id.extent(0)) < entries)
-      old_.partner_id = Kokkos::View<std::int64_t*, Space>("tumble::NeighbourList::old_partner_id",
-                                                           entries + entries / 5 + 64);
+    grow(old_.partner_id, entries, "tumble::NeighbourList::old_partner_id");
     if (static_cast<int>(old_.row_of_id.extent(0)) != n) old_.row_of_id = Ints("tumble::NeighbourList::old_row_of_id", n);
     const auto id = p.id;
     const auto part = partners;
@@ -126,8 +122,7 @@ class NeighbourList {
     const int n = p.n;
     if (static_cast<int>(offsets.extent(0)) != n + 1) offsets = Ints("tumble::NeighbourList::offsets", n + 1);
     const auto off = offsets;
-    const CandidateScan<Space> visit{p.x, p.radius, skin, grid.shape, grid.cell_start, grid.cell_particles,
-                                     grid.cell_of};
+    const CandidateScan<Space> visit{p.pos, skin, grid.shape, grid.cell_start, grid.cell_particles, grid.cell_of};
 
     if (static_cast<int>(counts_.extent(0)) != n) counts_ = Ints("tumble::NeighbourList::counts", n);
     const Ints counts = counts_;
@@ -148,10 +143,8 @@ class NeighbourList {
         total);
     if (n == 0) Kokkos::deep_copy(offsets, 0);
     entries = total;
-    if (static_cast<int>(partners.extent(0)) < total)
-      partners = Ints("tumble::NeighbourList::partners", total + total / 5 + 64);
-    if (static_cast<int>(history.extent(0)) < total)
-      history = Vectors("tumble::NeighbourList::history", total + total / 5 + 64);
+    grow(partners, total, "tumble::NeighbourList::partners");
+    grow(history, total, "tumble::NeighbourList::history");
     const auto part = partners;
     Kokkos::parallel_for(
         "tumble::NeighbourList::fill", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
@@ -159,17 +152,24 @@ class NeighbourList {
           visit(i, [&](int j) { part(e++) = j; });
         });
     transfer_history(p, mode);
-    if (static_cast<int>(x_at_build.extent(0)) != n) x_at_build = Vectors("tumble::NeighbourList::x_at_build", n);
-    Kokkos::deep_copy(x_at_build, p.x);
-    ++builds;
+    mark_built(p);
   }
 
-  // Device memory held, the rebuild scratch included.
+  // Device memory held, the rebuild buffers included.
   std::size_t bytes() const {
-    return (offsets.extent(0) + counts_.extent(0) + old_.offsets.extent(0) + old_.row_of_id.extent(0)) * sizeof(int) +
-           partners.extent(0) * sizeof(int) + (history.extent(0) + old_.history.extent(0)) * 3 * sizeof(double) +
-           x_at_build.extent(0) * 3 * sizeof(double) + old_.partner_id.extent(0) * sizeof(std::int64_t);
+    return (offsets.extent(0) + counts_.extent(0) + old_.offsets.extent(0) + old_.row_of_id.extent(0) +
+            partners.extent(0)) * sizeof(int) +
+           (history.extent(0) + old_.history.extent(0) + x_at_build.extent(0)) * 3 * sizeof(double) +
+           old_.partner_id.extent(0) * sizeof(std::int64_t) + sizeof(int);
   }
+
+  // The list as named host arrays (checkpoints): list_offsets, list_partners,
+  // list_history, x_at_build.
+  void save(StateArrays& out) const;
+  // Restores a saved list for n particles, checking that it is one: offsets
+  // rising from 0, partners in range and not the row itself. Throws
+  // std::runtime_error naming what is wrong (a damaged checkpoint).
+  void restore(const StateArrays& in, int n, long build_count);
 
   // Public only because CUDA lambdas may not live in private members.
   void transfer_history(const ParticleState<Space>& p, Accumulation mode) {
@@ -213,13 +213,25 @@ class NeighbourList {
             hist(e, 2) = h2;
           }
         });
-    // The kept history and ids are freed: holding them would cost about
-    // 30 bytes per list entry (a third of the memory per particle) for a
-    // saving of two allocations per rebuild.
     old_.valid = false;
-    old_.history = Vectors();
-    old_.partner_id = Kokkos::View<std::int64_t*, Space>();
   }
+
+  // Public only because CUDA lambdas may not live in private members:
+  // records the build positions and clears the stale flag.
+  void mark_built(const ParticleState<Space>& p) {
+    const int n = p.n;
+    if (static_cast<int>(x_at_build.extent(0)) != n) x_at_build = Vectors("tumble::NeighbourList::x_at_build", n);
+    if (!stale.data()) stale = Kokkos::View<int, Space>("tumble::NeighbourList::stale");
+    const auto x0 = x_at_build;
+    const auto pos = p.pos;
+    Kokkos::parallel_for(
+        "tumble::NeighbourList::mark_built", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
+          for (int k = 0; k < 3; ++k) x0(i, k) = pos(i, k);
+        });
+    Kokkos::deep_copy(stale, 0);
+    ++builds;
+  }
+
  private:
   Ints counts_;  // per-particle counts, kept between builds
   struct Kept {
@@ -230,36 +242,63 @@ class NeighbourList {
     Ints row_of_id;
   } old_;
 
+  // Grows `v` to at least `size` rows (a fifth more, so that a slowly
+  // growing list does not reallocate at every build); contents not kept.
+  template <class View>
+  static void grow(View& v, int size, const char* label) {
+    if (static_cast<int>(v.extent(0)) < size) v = View(std::string(label), size + size / 5 + 64);
+  }
 };
 
-// Permutes every particle array: new index a holds old particle order(a).
-// The new arrays are allocated here and the old ones freed: re-ordering is
-// rare (every few list builds), and a permanent second copy would add about
-// 170 bytes per particle.
 template <class Space>
-void permute_particles(ParticleState<Space>& p, const Kokkos::View<int*, Space>& order) {
-  ParticleState<Space> q(p.n);
-  const auto src = p;
-  const auto dst = q;
-  Kokkos::parallel_for(
-      "tumble::particles::permute", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int a) {
-        const int i = order(a);
-        for (int k = 0; k < 3; ++k) {
-          dst.x(a, k) = src.x(i, k);
-          dst.v(a, k) = src.v(i, k);
-          dst.w(a, k) = src.w(i, k);
-          dst.force(a, k) = src.force(i, k);
-          dst.torque(a, k) = src.torque(i, k);
-        }
-        dst.rolling(a) = src.rolling(i);
-        dst.radius(a) = src.radius(i);
-        dst.inv_mass(a) = src.inv_mass(i);
-        dst.inv_inertia(a) = src.inv_inertia(i);
-        dst.material(a) = src.material(i);
-        dst.species(a) = src.species(i);
-        dst.id(a) = src.id(i);
-      });
-  p = q;
+void NeighbourList<Space>::save(StateArrays& out) const {
+  auto copy = [](const auto& view, std::size_t rows, int cols, auto& table) {
+    const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), view);
+    table.cols = cols;
+    table.values.assign(h.data(), h.data() + rows * cols);
+  };
+  const std::size_t n = x_at_build.extent(0);
+  copy(offsets, offsets.extent(0), 1, out.int32s["list_offsets"]);
+  copy(partners, static_cast<std::size_t>(entries), 1, out.int32s["list_partners"]);
+  copy(history, static_cast<std::size_t>(entries), 3, out.reals["list_history"]);
+  copy(x_at_build, n, 3, out.reals["x_at_build"]);
+}
+
+template <class Space>
+void NeighbourList<Space>::restore(const StateArrays& in, int n, long build_count) {
+  const auto& off = in.int32("list_offsets", static_cast<std::size_t>(n) + 1, 1).values;
+  const auto& part = in.int32("list_partners", StateArrays::any_rows, 1).values;
+  const int count = static_cast<int>(part.size());
+  if (off[0] != 0 || off[n] != count)
+    throw std::runtime_error("list_offsets run from " + std::to_string(off[0]) + " to " + std::to_string(off[n]) +
+                             ", expected 0 to " + std::to_string(count) + " (the number of list_partners)");
+  for (int i = 0; i < n; ++i) {
+    if (off[i + 1] < off[i]) throw std::runtime_error("list_offsets fall at row " + std::to_string(i));
+    for (int e = off[i]; e < off[i + 1]; ++e)
+      if (part[e] < 0 || part[e] >= n || part[e] == i)
+        throw std::runtime_error("list_partners[" + std::to_string(e) + "] = " + std::to_string(part[e]) +
+                                 " is not a partner of row " + std::to_string(i) + " of " + std::to_string(n));
+  }
+  // Offsets and build positions are exact-sized; partners and history get
+  // the usual spare fifth.
+  auto upload = [](auto& view, const auto& values, const char* label, std::size_t rows, bool exact) {
+    using View = std::decay_t<decltype(view)>;
+    if (exact ? view.extent(0) != rows : view.extent(0) < rows) view = View(std::string(label), exact ? rows : rows + rows / 5 + 64);
+    auto h = Kokkos::create_mirror_view(view);
+    std::copy(values.begin(), values.end(), h.data());
+    Kokkos::deep_copy(view, h);
+  };
+  upload(offsets, off, "tumble::NeighbourList::offsets", std::size_t(n) + 1, true);
+  upload(partners, part, "tumble::NeighbourList::partners", std::size_t(count), false);
+  upload(history, in.real("list_history", std::size_t(count), 3).values, "tumble::NeighbourList::history",
+         std::size_t(count), false);
+  upload(x_at_build, in.real("x_at_build", std::size_t(n), 3).values, "tumble::NeighbourList::x_at_build",
+         std::size_t(n), true);
+  if (!stale.data()) stale = Kokkos::View<int, Space>("tumble::NeighbourList::stale");
+  // The checkpoint was written at the end of a step whose list was valid.
+  Kokkos::deep_copy(stale, 0);
+  entries = count;
+  builds = build_count;
 }
 
 }  // namespace tumble

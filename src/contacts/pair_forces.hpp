@@ -1,7 +1,13 @@
-// contacts/pair_forces: particle-particle contact forces over the neighbour
-// list. Sets force (with gravity), torque and rolling of every particle;
-// walls/wall_forces adds the wall contacts afterwards. The law itself is
-// laws::contact_response; this file only supplies the pair geometry.
+// contacts/pair_forces: the contact forces of every particle: its pairs over
+// the neighbour list, gravity, and (through walls/wall_forces) its walls.
+// Sets force (with gravity), torque and rolling of every particle. The law
+// itself is laws::contact_response; this file only supplies the pair
+// geometry.
+//
+// Deterministic mode: one kernel, one thread per particle, pairs then walls,
+// each particle summing only its own contacts in list order (bitwise
+// independent of the thread count). Atomic mode: the walls and gravity
+// first, then each pair evaluated once from its owner row and scattered.
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <cmath>
@@ -9,6 +15,7 @@
 #include "contacts/neighbour_list.hpp"
 #include "laws/hertz_mindlin.hpp"
 #include "particles/particle_state.hpp"
+#include "walls/wall_forces.hpp"
 
 namespace tumble {
 
@@ -22,34 +29,33 @@ struct PairTable {
 // Geometry of the contact of particle `self` with particle `other` as seen
 // from `self`. Written so that swapping the two gives the exact negatives
 // (normal, relative velocity), see neighbour_list.hpp.
-template <class Space>
-KOKKOS_INLINE_FUNCTION bool pair_geometry(const ParticleState<Space>& p, int self, int other,
+KOKKOS_INLINE_FUNCTION bool pair_geometry(const PartnerRecord& self, const PartnerRecord& other,
                                           laws::ContactGeometry& g) {
-  const Vec3 d = load3(p.x, other) - load3(p.x, self);
-  const double r_self = p.radius(self), r_other = p.radius(other);
-  const double sum = r_self + r_other;
+  const Vec3 d = other.x - self.x;
+  const double sum = self.radius + other.radius;
   const double dist2 = norm2(d);
   if (dist2 >= sum * sum) return false;
   const double dist = std::sqrt(dist2);
   g.normal = (1.0 / dist) * d;
   g.overlap = sum - dist;
-  const Vec3 v_self = load3(p.v, self) + cross(load3(p.w, self), r_self * g.normal);
-  const Vec3 v_other = load3(p.v, other) + cross(load3(p.w, other), (-r_other) * g.normal);
+  const Vec3 v_self = self.v + cross(self.w, self.radius * g.normal);
+  const Vec3 v_other = other.v + cross(other.w, (-other.radius) * g.normal);
   g.velocity = v_self - v_other;
-  g.r_eff = r_self * r_other / sum;
-  g.m_eff = 1.0 / (p.inv_mass(self) + p.inv_mass(other));
-  g.lever = r_self;
-  g.radius = r_self;
+  g.r_eff = self.radius * other.radius / sum;
+  g.m_eff = 1.0 / (self.inv_mass + other.inv_mass);
+  g.lever = self.radius;
+  g.radius = self.radius;
   return true;
 }
 
-// Evaluates list entry e (particle i with partner j) and updates its history;
-// false when the pair does not touch (the history is then dropped).
-template <class Space>
-KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const Kokkos::View<double* [3], Space>& hist,
-                                           const laws::PairParams& params, int i, int j, int e, double dt,
-                                           laws::ContactGeometry& g, laws::ContactResponse& r) {
-  if (!pair_geometry(p, i, j, g)) {
+// Evaluates list entry e (particle `self` with partner `other`) and updates
+// its history; false when the pair does not touch (the history is then
+// dropped).
+template <class Hist>
+KOKKOS_INLINE_FUNCTION bool evaluate_entry(const PartnerRecord& self, const PartnerRecord& other, const Hist& hist,
+                                           const laws::PairParams& params, int e, double dt, laws::ContactGeometry& g,
+                                           laws::ContactResponse& r) {
+  if (!pair_geometry(self, other, g)) {
     hist(e, 0) = hist(e, 1) = hist(e, 2) = 0.0;
     return false;
   }
@@ -60,77 +66,99 @@ KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const 
 }
 
 template <class Space>
-void compute_pair_forces(const ParticleState<Space>& p, const NeighbourList<Space>& list,
-                         const PairTable<Space>& table, Vec3 gravity, double dt, Accumulation mode) {
+void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<Space>& list,
+                            const PairTable<Space>& table, const WallSet<Space>& walls, WallContacts<Space>& wall_contacts,
+                            const BodyMotion& body, Vec3 gravity, double dt, Accumulation mode) {
   const auto off = list.offsets;
   const auto part = list.partners;
   const auto hist = list.history;
   const auto params = table.params;
   const int nm = table.materials;
+  const bool has_walls = walls.count > 0;
+  const WallContactSum<Space> walls_of(p, walls, wall_contacts, body, dt);
   if (mode == Accumulation::deterministic) {
     Kokkos::parallel_for(
-        "tumble::Contacts::pair_forces", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
-          Vec3 f = (1.0 / p.inv_mass(i)) * gravity;
+        "tumble::Contacts::forces", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
+          const PartnerRecord self = load_partner(p, i);
+          Vec3 f = (1.0 / self.inv_mass) * gravity;
           Vec3 t{0.0, 0.0, 0.0};
           double roll = 0.0;
-          const int mi = p.material(i);
           for (int e = off(i); e < off(i + 1); ++e) {
-            const int j = part(e);
+            const PartnerRecord other = load_partner(p, part(e));
             laws::ContactGeometry g;
             laws::ContactResponse r;
-            if (!evaluate_entry(p, hist, params(mi * nm + p.material(j)), i, j, e, dt, g, r)) continue;
+            if (!evaluate_entry(self, other, hist, params(self.material * nm + other.material), e, dt, g, r)) continue;
             f += r.force;
             t += r.torque;
             roll += r.rolling;
           }
-          store3(p.force, i, f);
+          // Walls after pairs, summed apart and then added: the order of
+          // the separate pair and wall kernels this replaces.
+          if (has_walls) {
+            const WallSum s = walls_of(i);
+            f = f + s.force;
+            t = t + s.torque;
+            roll += s.rolling;
+          }
+          store3(p.load, i, f);
+          p.load(i, 3) = roll;
           store3(p.torque, i, t);
-          p.rolling(i) = roll;
         });
     return;
   }
   Kokkos::parallel_for(
-      "tumble::Contacts::pair_forces_init", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
-        store3(p.force, i, (1.0 / p.inv_mass(i)) * gravity);
-        store3(p.torque, i, Vec3{0.0, 0.0, 0.0});
-        p.rolling(i) = 0.0;
+      "tumble::Contacts::forces_init", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
+        Vec3 f = (1.0 / p.vel(i, 3)) * gravity;
+        Vec3 t{0.0, 0.0, 0.0};
+        double roll = 0.0;
+        if (has_walls) {
+          const WallSum s = walls_of(i);
+          f = f + s.force;
+          t = s.torque;
+          roll = s.rolling;
+        }
+        store3(p.load, i, f);
+        p.load(i, 3) = roll;
+        store3(p.torque, i, t);
       });
   Kokkos::parallel_for(
-      "tumble::Contacts::pair_forces_atomic", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
+      "tumble::Contacts::forces_atomic", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
+        const PartnerRecord self = load_partner(p, i);
         Vec3 f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
         double roll = 0.0;
-        const int mi = p.material(i);
         for (int e = off(i); e < off(i + 1); ++e) {
           const int j = part(e);
-          laws::ContactGeometry g;
-          laws::ContactResponse r;
           if (j < i) {  // the pair is evaluated from its owner row (lower index)
             hist(e, 0) = hist(e, 1) = hist(e, 2) = 0.0;
             continue;
           }
-          if (!evaluate_entry(p, hist, params(mi * nm + p.material(j)), i, j, e, dt, g, r)) continue;
+          const PartnerRecord other = load_partner(p, j);
+          laws::ContactGeometry g;
+          laws::ContactResponse r;
+          const laws::PairParams& pp = params(self.material * nm + other.material);
+          if (!evaluate_entry(self, other, hist, pp, e, dt, g, r)) continue;
           f += r.force;
           t += r.torque;
           roll += r.rolling;
           // Reaction on j: opposite force; torque arm -R_j n, so (-R_j n) x (-F_t).
-          const double rj = p.radius(j);
+          const double rj = other.radius;
           const Vec3 f_t = r.force + r.normal * g.normal;
           const Vec3 tj = cross(rj * g.normal, f_t);
-          Kokkos::atomic_add(&p.force(j, 0), -r.force.x);
-          Kokkos::atomic_add(&p.force(j, 1), -r.force.y);
-          Kokkos::atomic_add(&p.force(j, 2), -r.force.z);
+          Kokkos::atomic_add(&p.load(j, 0), -r.force.x);
+          Kokkos::atomic_add(&p.load(j, 1), -r.force.y);
+          Kokkos::atomic_add(&p.load(j, 2), -r.force.z);
           Kokkos::atomic_add(&p.torque(j, 0), tj.x);
           Kokkos::atomic_add(&p.torque(j, 1), tj.y);
           Kokkos::atomic_add(&p.torque(j, 2), tj.z);
-          Kokkos::atomic_add(&p.rolling(j), laws::rolling_resistance(params(mi * nm + p.material(j)).mu_r, rj, r.normal));
+          Kokkos::atomic_add(&p.load(j, 3), laws::rolling_resistance(pp.mu_r, rj, r.normal));
         }
-        Kokkos::atomic_add(&p.force(i, 0), f.x);
-        Kokkos::atomic_add(&p.force(i, 1), f.y);
-        Kokkos::atomic_add(&p.force(i, 2), f.z);
+        Kokkos::atomic_add(&p.load(i, 0), f.x);
+        Kokkos::atomic_add(&p.load(i, 1), f.y);
+        Kokkos::atomic_add(&p.load(i, 2), f.z);
         Kokkos::atomic_add(&p.torque(i, 0), t.x);
         Kokkos::atomic_add(&p.torque(i, 1), t.y);
         Kokkos::atomic_add(&p.torque(i, 2), t.z);
-        Kokkos::atomic_add(&p.rolling(i), roll);
+        Kokkos::atomic_add(&p.load(i, 3), roll);
       });
 }
 

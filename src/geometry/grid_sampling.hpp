@@ -42,6 +42,21 @@ TUMBLE_HD int grid_cell(double u, int n, double& t, bool& inside) {
   return i;
 }
 
+// The block of cells (block_cells cells per axis, `blocks` blocks per axis)
+// holding the cell that sample_grid interpolates in at p, or -1 when p is
+// outside the node box. Same cell arithmetic as sample_grid.
+TUMBLE_HD long long grid_block_of(const GridShape& g, int block_cells, const int blocks[3], Vec3 p) {
+  if (g.n[0] < 2 || g.n[1] < 2 || g.n[2] < 2 || !(g.spacing > 0.0) || block_cells < 1) return -1;
+  const double inv_h = 1.0 / g.spacing;
+  bool inside = true;
+  double t;
+  const int i = grid_cell((p.x - g.origin[0]) * inv_h, g.n[0], t, inside) / block_cells;
+  const int j = grid_cell((p.y - g.origin[1]) * inv_h, g.n[1], t, inside) / block_cells;
+  const int k = grid_cell((p.z - g.origin[2]) * inv_h, g.n[2], t, inside) / block_cells;
+  if (!inside) return -1;
+  return i + static_cast<long long>(blocks[0]) * (j + static_cast<long long>(blocks[1]) * k);
+}
+
 // Trilinear interpolation of phi. With grad (3 doubles per node, xyz
 // interleaved) the node gradients are interpolated the same way; without it
 // the gradient is the exact gradient of the trilinear interpolant, which is

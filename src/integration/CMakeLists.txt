@@ -16,3 +16,5 @@ endforeach()
 # make_engine: the Engine interface (engine.hpp, plain) over Simulation<Space>
 # for the backend a run names.
 target_sources(tumble_engine PRIVATE engine_factory.cpp)
+# What a backend runs on and its copy bandwidth (tumble bench, tumble info).
+target_sources(tumble_engine PRIVATE device_info.cpp)

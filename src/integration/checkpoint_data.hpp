@@ -5,9 +5,11 @@
 #include <cstdint>
 #include <vector>
 
+#include "particles/state_arrays.hpp"
+
 namespace tumble {
 
-// Host copy of the particle state, in the simulation's current order.
+// Host copy of the particle state for output, in the simulation's current order.
 struct HostParticles {
   int n = 0;
   std::vector<double> x, v, w, force, torque;  // n * 3
@@ -16,14 +18,14 @@ struct HostParticles {
   std::vector<std::int64_t> id;
 };
 
-// Everything needed to continue a run bitwise: particles in their current
-// order (forces included: the next step starts with a half kick), the
-// neighbour list exactly as built, both histories and the counters.
+// Everything needed to continue a run bitwise, as named arrays: every
+// particle field of particles/particle_state.hpp's table (forces included:
+// the next step starts with a half kick), the neighbour list exactly as
+// built with its history (contacts/neighbour_list.hpp names its arrays),
+// the wall-contact history (walls/wall_forces.hpp), and the counters.
 struct SimulationCheckpoint {
-  HostParticles particles;
-  std::vector<double> rolling, inv_mass, inv_inertia;
-  std::vector<int> list_offsets, list_partners;
-  std::vector<double> list_history, x_at_build, wall_history;
+  int n = 0;
+  StateArrays arrays;
   double time = 0.0;
   long step = 0;
   long list_builds = 0;

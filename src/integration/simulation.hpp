@@ -13,6 +13,7 @@
 #include "contacts/neighbour_list.hpp"
 #include "contacts/pair_forces.hpp"
 #include "integration/checkpoint_data.hpp"
+#include "integration/phase_times.hpp"
 #include "model/model.hpp"
 #include "particles/particle_state.hpp"
 #include "walls/wall_forces.hpp"
@@ -32,6 +33,10 @@ class Simulation {
   explicit Simulation(const Model& model);
 
   void run_steps(long count);
+  // From now on fence and time every phase of a step (benchmarks only:
+  // the fences remove the overlap of host and device).
+  void time_phases(bool on) { timing_ = on; }
+  const PhaseTimes& phase_times() const { return phase_times_; }
   double time() const { return time_; }
   long step_count() const { return counters_.steps; }
   double dt() const { return model_.dt; }
@@ -86,12 +91,17 @@ class Simulation {
   WallSet<Space> walls_;
   WallContacts<Space> wall_contacts_;
   StepCounters counters_;
+  PhaseTimes phase_times_;
+  bool timing_ = false;
   double time_ = 0.0;
   double cell_size_ = 0.0;
 
   BodyMotion motion_at(double t) const;
   void rebuild(bool reorder);
   void compute_forces();
+  // Runs `phase` and, when timing, fences and adds its seconds to `slot`.
+  template <class F>
+  void timed(double PhaseTimes::*slot, F&& phase);
 };
 
 }  // namespace tumble

@@ -10,6 +10,7 @@
 #include "integration/simulation.hpp"
 #include "contacts/cell_order.hpp"
 #include "integration/velocity_verlet.hpp"
+#include "particles/particle_transfer.hpp"
 
 namespace tumble {
 namespace detail {
@@ -28,23 +29,6 @@ template <class View, class T>
 void from_host_vector(const View& v, const std::vector<T>& values) {
   auto h = Kokkos::create_mirror_view(v);
   std::copy(values.begin(), values.end(), h.data());
-  Kokkos::deep_copy(v, h);
-}
-
-// Vector Views are [n][3]; the host layout is always row-major xyz.
-template <class View>
-std::vector<double> vectors_to_host(const View& v, int n) {
-  auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), v);
-  std::vector<double> out(3 * static_cast<std::size_t>(n));
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) out[3 * i + k] = h(i, k);
-  return out;
-}
-template <class View>
-void vectors_from_host(const View& v, const std::vector<double>& values, int n) {
-  auto h = Kokkos::create_mirror_view(v);
-  for (int i = 0; i < n; ++i)
-    for (int k = 0; k < 3; ++k) h(i, k) = values[3 * i + k];
   Kokkos::deep_copy(v, h);
 }
 
@@ -68,13 +52,10 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
   if (model.dt <= 0.0) throw InputError("simulation: time step must be > 0");
   p_.allocate(n);
   {
-    auto x = Kokkos::create_mirror_view(p_.x);
-    auto v = Kokkos::create_mirror_view(p_.v);
-    auto w = Kokkos::create_mirror_view(p_.w);
-    auto r = Kokkos::create_mirror_view(p_.radius);
-    auto im = Kokkos::create_mirror_view(p_.inv_mass);
+    auto pos = Kokkos::create_mirror_view(p_.pos);
+    auto vel = Kokkos::create_mirror_view(p_.vel);
+    auto spin = Kokkos::create_mirror_view(p_.spin);
     auto ii = Kokkos::create_mirror_view(p_.inv_inertia);
-    auto mat = Kokkos::create_mirror_view(p_.material);
     auto sp = Kokkos::create_mirror_view(p_.species);
     auto id = Kokkos::create_mirror_view(p_.id);
     double r_max = 0.0;
@@ -82,25 +63,24 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
       const ParticleSpec& s = model.particles[i];
       if (s.material < 0 || s.material >= static_cast<int>(model.particle_materials.size()))
         throw InputError("particle " + std::to_string(i) + ": unknown material index");
-      x(i, 0) = s.x.x; x(i, 1) = s.x.y; x(i, 2) = s.x.z;
-      v(i, 0) = s.v.x; v(i, 1) = s.v.y; v(i, 2) = s.v.z;
-      w(i, 0) = s.w.x; w(i, 1) = s.w.y; w(i, 2) = s.w.z;
-      r(i) = s.radius;
       const double mass = model.particle_materials[s.material].density * 4.0 / 3.0 * M_PI * s.radius * s.radius * s.radius;
-      im(i) = 1.0 / mass;
+      const double row_pos[4] = {s.x.x, s.x.y, s.x.z, s.radius};
+      const double row_vel[4] = {s.v.x, s.v.y, s.v.z, 1.0 / mass};
+      const double row_spin[4] = {s.w.x, s.w.y, s.w.z, static_cast<double>(s.material)};
+      for (int k = 0; k < 4; ++k) {
+        pos(i, k) = row_pos[k];
+        vel(i, k) = row_vel[k];
+        spin(i, k) = row_spin[k];
+      }
       ii(i) = 1.0 / (0.4 * mass * s.radius * s.radius);  // solid sphere, I = 2/5 m R^2
-      mat(i) = s.material;
       sp(i) = s.species;
       id(i) = i;
       r_max = std::max(r_max, s.radius);
     }
-    Kokkos::deep_copy(p_.x, x);
-    Kokkos::deep_copy(p_.v, v);
-    Kokkos::deep_copy(p_.w, w);
-    Kokkos::deep_copy(p_.radius, r);
-    Kokkos::deep_copy(p_.inv_mass, im);
+    Kokkos::deep_copy(p_.pos, pos);
+    Kokkos::deep_copy(p_.vel, vel);
+    Kokkos::deep_copy(p_.spin, spin);
     Kokkos::deep_copy(p_.inv_inertia, ii);
-    Kokkos::deep_copy(p_.material, mat);
     Kokkos::deep_copy(p_.species, sp);
     Kokkos::deep_copy(p_.id, id);
     list_.skin = model.skin > 0.0 ? model.skin : 0.4 * r_max;  // 0.2 diameters: measured best of 0.1, 0.2, 0.3 d
@@ -124,6 +104,7 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
   for (const auto& w : model.walls) nodes += w.phi.size();
   walls_.phi = Kokkos::View<double*, Space>("tumble::Walls::phi", std::max<std::size_t>(1, nodes));
   walls_.grad = Kokkos::View<double*, Space>("tumble::Walls::grad", std::max<std::size_t>(1, 3 * nodes));
+  std::vector<float> bounds;
   {
     auto specs = Kokkos::create_mirror_view(walls_.specs);
     auto phi = Kokkos::create_mirror_view(walls_.phi);
@@ -137,6 +118,9 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
         if (w.grad.size() != 3 * w.phi.size()) throw InputError("wall '" + w.name + "': grid gradient size mismatch");
         s.phi_offset = static_cast<long>(at);
         s.grad_offset = static_cast<long>(3 * at);
+        s.block_cells = wall_block_cells;
+        s.bound_offset = static_cast<long>(bounds.size());
+        append_block_bounds(s.grid, w.phi, s.blocks, bounds);
         std::copy(w.phi.begin(), w.phi.end(), phi.data() + at);
         std::copy(w.grad.begin(), w.grad.end(), grad.data() + 3 * at);
         at += w.phi.size();
@@ -147,8 +131,15 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
     Kokkos::deep_copy(walls_.phi, phi);
     Kokkos::deep_copy(walls_.grad, grad);
   }
+  walls_.block_bound = Kokkos::View<float*, Space>("tumble::Walls::block_bound", std::max<std::size_t>(1, bounds.size()));
+  {
+    auto h = Kokkos::create_mirror_view(walls_.block_bound);
+    std::copy(bounds.begin(), bounds.end(), h.data());
+    Kokkos::deep_copy(walls_.block_bound, h);
+  }
   wall_contacts_.history =
-      Kokkos::View<double* [3], Space>("tumble::Walls::history", std::max<std::size_t>(1, std::size_t(n) * walls_.count));
+      Kokkos::View<double* [3], Kokkos::LayoutRight, Space>("tumble::Walls::history",
+                                                            std::max<std::size_t>(1, std::size_t(n) * walls_.count));
   wall_contacts_.escape = Kokkos::View<long long, Space>("tumble::Walls::escape");
   wall_contacts_.reset_escape();
 
@@ -192,26 +183,55 @@ void Simulation<Space>::rebuild_now(bool reorder) {
 }
 
 template <class Space>
-void Simulation<Space>::compute_forces() {
-  compute_pair_forces(p_, list_, pairs_, model_.gravity, model_.dt, model_.accumulation);
-  compute_wall_forces(p_, walls_, wall_contacts_, motion_at(time_), model_.dt);
+template <class F>
+void Simulation<Space>::timed(double PhaseTimes::*slot, F&& phase) {
+  if (!timing_) {
+    phase();
+    return;
+  }
+  Kokkos::fence();
+  Kokkos::Timer timer;
+  phase();
+  Kokkos::fence();
+  phase_times_.*slot += timer.seconds();
 }
 
 template <class Space>
+void Simulation<Space>::compute_forces() {
+  compute_contact_forces(p_, list_, pairs_, walls_, wall_contacts_, motion_at(time_), model_.gravity, model_.dt,
+                         model_.accumulation);
+}
+
+// Kick-drift-kick, with the closing half kick of each step fused into the
+// next step's advance (integration/velocity_verlet.hpp): per step one
+// integration kernel, one contact kernel and one read of the rebuild flag.
+// A stretch of fused steps ends where the state must be whole: at the end
+// of the call and at every health check.
+template <class Space>
 void Simulation<Space>::run_steps(long count) {
   const double dt = model_.dt;
-  for (long s = 0; s < count; ++s) {
-    kick(p_, 0.5 * dt);
-    drift(p_, dt);
-    time_ += dt;
-    if (list_.needs_rebuild(p_)) {
-      const bool reorder = model_.reorder_every > 0 && (list_.builds % model_.reorder_every) == 0;
-      rebuild(reorder);
+  const DisplacementCheck<Space> check{list_.x_at_build, list_.stale, list_.skin * list_.skin};
+  for (long done = 0; done < count;) {
+    long stretch = count - done;
+    if (model_.check_every > 0) stretch = std::min<long>(stretch, model_.check_every - counters_.steps % model_.check_every);
+    for (long s = 0; s < stretch; ++s) {
+      const DisplacementCheck<Space> now{list_.x_at_build, list_.stale, check.skin2};
+      timed(&PhaseTimes::integration, [&] { advance(p_, s == 0 ? 1 : 2, 0.5 * dt, dt, now); });
+      time_ += dt;
+      bool stale = false;
+      timed(&PhaseTimes::host_wait, [&] { stale = list_.needs_rebuild(p_.n); });
+      if (stale) {
+        const bool reorder = model_.reorder_every > 0 && (list_.builds % model_.reorder_every) == 0;
+        timed(&PhaseTimes::list_build, [&] { rebuild(reorder); });
+      }
+      timed(&PhaseTimes::contacts, [&] { compute_forces(); });
+      ++counters_.steps;
     }
-    compute_forces();
-    kick(p_, 0.5 * dt);
-    ++counters_.steps;
-    if (model_.check_every > 0 && counters_.steps % model_.check_every == 0) check_health();
+    timed(&PhaseTimes::integration, [&] { kick(p_, 0.5 * dt); });
+    done += stretch;
+    if (timing_) phase_times_.steps += stretch;
+    if (model_.check_every > 0 && counters_.steps % model_.check_every == 0)
+      timed(&PhaseTimes::health, [&] { check_health(); });
   }
 }
 
@@ -219,9 +239,9 @@ template <class Space>
 void Simulation<Space>::check_health() const {
   long long escape = WallContacts<Space>::no_escape;
   Kokkos::deep_copy(escape, wall_contacts_.escape);
-  const auto x = p_.x;
-  const auto v = p_.v;
-  const auto w = p_.w;
+  const auto x = p_.pos;
+  const auto v = p_.vel;
+  const auto w = p_.spin;
   int bad = INT_MAX;
   Kokkos::parallel_reduce(
       "tumble::Simulation::finite_check", Kokkos::RangePolicy<Space>(0, p_.n),
@@ -235,10 +255,10 @@ void Simulation<Space>::check_health() const {
   // Whole arrays to the host (a strided subview cannot be copied out of
   // device memory); this happens once, when the run stops.
   const auto ids = detail::to_host_vector<std::int64_t>(p_.id, p_.n);
-  const auto xs = detail::vectors_to_host(p_.x, p_.n);
+  const auto pos = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), p_.pos);
   auto describe = [&](int i) {
     std::ostringstream s;
-    s << "particle id " << ids[i] << " at (" << xs[3 * i] << ", " << xs[3 * i + 1] << ", " << xs[3 * i + 2]
+    s << "particle id " << ids[i] << " at (" << pos(i, 0) << ", " << pos(i, 1) << ", " << pos(i, 2)
       << ") m, step " << counters_.steps << ", time " << time_ << " s";
     return s.str();
   };
@@ -251,74 +271,76 @@ void Simulation<Space>::check_health() const {
 
 template <class Space>
 HostParticles Simulation<Space>::download() const {
+  StateArrays a;
+  download_fields(p_, a);
+  const auto rows = static_cast<std::size_t>(p_.n);
   HostParticles h;
   h.n = p_.n;
-  h.x = detail::vectors_to_host(p_.x, p_.n);
-  h.v = detail::vectors_to_host(p_.v, p_.n);
-  h.w = detail::vectors_to_host(p_.w, p_.n);
-  h.force = detail::vectors_to_host(p_.force, p_.n);
-  h.torque = detail::vectors_to_host(p_.torque, p_.n);
-  h.radius = detail::to_host_vector<double>(p_.radius, p_.n);
-  h.material = detail::to_host_vector<int>(p_.material, p_.n);
-  h.species = detail::to_host_vector<int>(p_.species, p_.n);
-  h.id = detail::to_host_vector<std::int64_t>(p_.id, p_.n);
+  h.x = a.real("x", rows, 3).values;
+  h.v = a.real("v", rows, 3).values;
+  h.w = a.real("w", rows, 3).values;
+  h.force = a.real("force", rows, 3).values;
+  h.torque = a.real("torque", rows, 3).values;
+  h.radius = a.real("radius", rows, 1).values;
+  const auto& material = a.int32("material", rows, 1).values;
+  const auto& species = a.int32("species", rows, 1).values;
+  h.material.assign(material.begin(), material.end());
+  h.species.assign(species.begin(), species.end());
+  h.id = a.int64("id", rows, 1).values;
   return h;
 }
 
 template <class Space>
 SimulationCheckpoint Simulation<Space>::checkpoint() const {
   SimulationCheckpoint c;
-  c.particles = download();
-  c.rolling = detail::to_host_vector<double>(p_.rolling, p_.n);
-  c.inv_mass = detail::to_host_vector<double>(p_.inv_mass, p_.n);
-  c.inv_inertia = detail::to_host_vector<double>(p_.inv_inertia, p_.n);
-  c.list_offsets = detail::to_host_vector<int>(list_.offsets, p_.n + 1);
-  c.list_partners = detail::to_host_vector<int>(list_.partners, list_.entries);
-  c.list_history = detail::vectors_to_host(list_.history, list_.entries);
-  c.x_at_build = detail::vectors_to_host(list_.x_at_build, p_.n);
-  c.wall_history = detail::vectors_to_host(wall_contacts_.history, p_.n * walls_.count);
+  c.n = p_.n;
+  download_fields(p_, c.arrays);
+  list_.save(c.arrays);
+  NamedTable<double>& walls = c.arrays.reals["wall_history"];
+  walls.cols = 3;
+  walls.values = detail::to_host_vector<double>(wall_contacts_.history, 3 * std::size_t(p_.n) * walls_.count);
   c.time = time_;
   c.step = counters_.steps;
   c.list_builds = list_.builds;
   return c;
 }
 
+// Everything read back is checked before it can index an array: ids a
+// permutation of 0..n-1, materials known, list rows and partners in range,
+// every array of the size the case implies. A damaged file is refused with
+// what is wrong, never run.
 template <class Space>
 void Simulation<Space>::restore(const SimulationCheckpoint& c) {
-  const int n = c.particles.n;
+  const int n = c.n;
   if (n != p_.n) throw InputError("checkpoint holds " + std::to_string(n) + " particles, the case " + std::to_string(p_.n));
-  detail::vectors_from_host(p_.x, c.particles.x, n);
-  detail::vectors_from_host(p_.v, c.particles.v, n);
-  detail::vectors_from_host(p_.w, c.particles.w, n);
-  detail::vectors_from_host(p_.force, c.particles.force, n);
-  detail::vectors_from_host(p_.torque, c.particles.torque, n);
-  detail::from_host_vector(p_.radius, c.particles.radius);
-  detail::from_host_vector(p_.material, c.particles.material);
-  detail::from_host_vector(p_.species, c.particles.species);
-  detail::from_host_vector(p_.id, c.particles.id);
-  detail::from_host_vector(p_.rolling, c.rolling);
-  detail::from_host_vector(p_.inv_mass, c.inv_mass);
-  detail::from_host_vector(p_.inv_inertia, c.inv_inertia);
-  const int entries = static_cast<int>(c.list_partners.size());
-  list_.offsets = Kokkos::View<int*, Space>("tumble::NeighbourList::offsets", n + 1);
-  list_.partners = Kokkos::View<int*, Space>("tumble::NeighbourList::partners", std::max(1, entries));
-  list_.history = Kokkos::View<double* [3], Space>("tumble::NeighbourList::history", std::max(1, entries));
-  list_.x_at_build = Kokkos::View<double* [3], Space>("tumble::NeighbourList::x_at_build", n);
-  detail::from_host_vector(list_.offsets, c.list_offsets);
-  detail::from_host_vector(list_.partners, c.list_partners);
-  detail::vectors_from_host(list_.history, c.list_history, entries);
-  detail::vectors_from_host(list_.x_at_build, c.x_at_build, n);
-  list_.entries = entries;
-  list_.builds = c.list_builds;
-  detail::vectors_from_host(wall_contacts_.history, c.wall_history, n * walls_.count);
+  try {
+    const auto rows = static_cast<std::size_t>(n);
+    const auto& ids = c.arrays.int64("id", rows, 1).values;
+    std::vector<char> seen(rows, 0);
+    for (std::size_t i = 0; i < rows; ++i) {
+      if (ids[i] < 0 || ids[i] >= n || seen[ids[i]])
+        throw std::runtime_error("id[" + std::to_string(i) + "] = " + std::to_string(ids[i]) +
+                                 " (ids must be 0.." + std::to_string(n - 1) + ", each once)");
+      seen[ids[i]] = 1;
+    }
+    const int materials = static_cast<int>(model_.particle_materials.size());
+    for (const std::int32_t m : c.arrays.int32("material", rows, 1).values)
+      if (m < 0 || m >= materials) throw std::runtime_error("material " + std::to_string(m) + " is not one of the case's");
+    const auto& walls = c.arrays.real("wall_history", rows * walls_.count, 3).values;
+    upload_fields(p_, c.arrays);
+    list_.restore(c.arrays, n, c.list_builds);
+    if (!walls.empty()) detail::from_host_vector(wall_contacts_.history, walls);
+  } catch (const std::runtime_error& e) {
+    throw InputError(std::string("checkpoint: ") + e.what());
+  }
   time_ = c.time;
   counters_.steps = c.step;
 }
 
 template <class Space>
 void Simulation<Space>::scale_velocities(double factor) {
-  const auto v = p_.v;
-  const auto w = p_.w;
+  const auto v = p_.vel;
+  const auto w = p_.spin;
   Kokkos::parallel_for(
       "tumble::Simulation::scale_velocities", Kokkos::RangePolicy<Space>(0, p_.n), KOKKOS_LAMBDA(int i) {
         for (int k = 0; k < 3; ++k) {
@@ -341,14 +363,18 @@ void Simulation<Space>::set_species_by_id(const std::vector<int>& species_of_id)
 
 template <class Space>
 typename Simulation<Space>::ForceTimes Simulation<Space>::profile_forces(int repeats) {
-  Kokkos::View<double* [3], Space> pair_history("tumble::profile::pair_history", list_.history.extent(0));
-  Kokkos::View<double* [3], Space> wall_history("tumble::profile::wall_history", wall_contacts_.history.extent(0));
+  decltype(list_.history) pair_history("tumble::profile::pair_history", list_.history.extent(0));
+  decltype(wall_contacts_.history) wall_history("tumble::profile::wall_history", wall_contacts_.history.extent(0));
+  WallSet<Space> no_walls = walls_;  // the pair contacts alone
+  no_walls.count = 0;
   Kokkos::deep_copy(pair_history, list_.history);
   Kokkos::deep_copy(wall_history, wall_contacts_.history);
   const BodyMotion motion = motion_at(time_);
   Kokkos::fence();
   Kokkos::Timer timer;
-  for (int r = 0; r < repeats; ++r) compute_pair_forces(p_, list_, pairs_, model_.gravity, model_.dt, model_.accumulation);
+  for (int r = 0; r < repeats; ++r)
+    compute_contact_forces(p_, list_, pairs_, no_walls, wall_contacts_, motion, model_.gravity, model_.dt,
+                           model_.accumulation);
   Kokkos::fence();
   ForceTimes t{timer.seconds() / repeats, 0.0, 0.0};
   timer.reset();
@@ -380,9 +406,8 @@ std::vector<std::array<std::int64_t, 2>> Simulation<Space>::neighbour_pairs() co
 
 template <class Space>
 double Simulation<Space>::kinetic_energy() const {
-  const auto v = p_.v;
-  const auto w = p_.w;
-  const auto im = p_.inv_mass;
+  const auto v = p_.vel;
+  const auto w = p_.spin;
   const auto ii = p_.inv_inertia;
   double e = 0.0;
   Kokkos::parallel_reduce(
@@ -390,7 +415,7 @@ double Simulation<Space>::kinetic_energy() const {
       KOKKOS_LAMBDA(int i, double& sum) {
         const double v2 = v(i, 0) * v(i, 0) + v(i, 1) * v(i, 1) + v(i, 2) * v(i, 2);
         const double w2 = w(i, 0) * w(i, 0) + w(i, 1) * w(i, 1) + w(i, 2) * w(i, 2);
-        sum += 0.5 * v2 / im(i) + 0.5 * w2 / ii(i);
+        sum += 0.5 * v2 / v(i, 3) + 0.5 * w2 / ii(i);
       },
       e);
   return e;
@@ -407,8 +432,8 @@ double Simulation<Space>::max_overlap() const {
       KOKKOS_LAMBDA(int i, double& mx) {
         for (int e = off(i); e < off(i + 1); ++e) {
           const int j = part(e);
-          const Vec3 d = load3(p.x, j) - load3(p.x, i);
-          const double o = p.radius(i) + p.radius(j) - norm(d);
+          const Vec3 d = load3(p.pos, j) - load3(p.pos, i);
+          const double o = p.pos(i, 3) + p.pos(j, 3) - norm(d);
           if (o > mx) mx = o;
         }
       },
@@ -419,6 +444,7 @@ double Simulation<Space>::max_overlap() const {
 template <class Space>
 std::size_t Simulation<Space>::device_bytes() const {
   return p_.bytes() + list_.bytes() + walls_.phi.extent(0) * 4 * sizeof(double) +
+         walls_.block_bound.extent(0) * sizeof(float) +
          wall_contacts_.history.extent(0) * 3 * sizeof(double) +
          (grid_.cell_start.extent(0) + 2 * grid_.cell_of.extent(0)) * sizeof(int);
 }

@@ -1,57 +1,130 @@
-// particles/particle_state: the particle arrays (structure of arrays) in the
-// memory space of one Kokkos execution space. Owned by the Simulation; the
-// contact and integration kernels read and write them. Nothing here knows
-// about contacts or walls.
+// particles/particle_state: the particle arrays in the memory space of one
+// Kokkos execution space, and the one table of particle fields that drives
+// their allocation, byte count, permutation, host copies and checkpoint
+// names. Owned by the Simulation; the contact and integration kernels read
+// and write them. Nothing here knows about contacts or walls.
+//
+// Why packed records: a contact evaluation reads its partner's position,
+// radius, velocity, inverse mass, spin and material. Stored as separate
+// arrays that is a dozen scattered loads (a dozen 32-byte memory sectors on
+// a GPU) per list entry; as three 32-byte records (x|r, v|1/m, w|material),
+// row-major, it is three. The particle's own-only data (inverse inertia,
+// species, id, torque) stays in arrays of its own.
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <cstdint>
 #include <string>
+#include <type_traits>
 
 #include "core/vec3.hpp"
 #include "particles/particle_spec.hpp"
 
 namespace tumble {
 
+// The arrays of the particle state, in the order of ParticleState's members.
+enum class ParticleArray : int { pos, vel, spin, load, torque, inv_inertia, species, id };
+
+// How a field travels to the host: as reals, or as 32- or 64-bit integers
+// (material is stored as a real on the device and as an integer outside).
+enum class FieldType : int { real, int32, int64 };
+
+// One logical quantity: columns [first, first + count) of one array. `name`
+// is also its dataset name in checkpoint files (kept from format 1).
+struct ParticleField {
+  const char* name;
+  ParticleArray array;
+  int first;
+  int count;
+  FieldType type;
+};
+
+// The particle fields. `material` is stored in the spin record as an exact
+// small integer (a double holds every integer below 2^53 exactly), so that a
+// partner's material comes with its spin in the same memory sector.
+inline constexpr ParticleField particle_fields[] = {
+    {"x", ParticleArray::pos, 0, 3, FieldType::real},
+    {"radius", ParticleArray::pos, 3, 1, FieldType::real},
+    {"v", ParticleArray::vel, 0, 3, FieldType::real},
+    {"inv_mass", ParticleArray::vel, 3, 1, FieldType::real},
+    {"w", ParticleArray::spin, 0, 3, FieldType::real},
+    {"material", ParticleArray::spin, 3, 1, FieldType::int32},
+    {"force", ParticleArray::load, 0, 3, FieldType::real},
+    {"rolling", ParticleArray::load, 3, 1, FieldType::real},
+    {"torque", ParticleArray::torque, 0, 3, FieldType::real},
+    {"inv_inertia", ParticleArray::inv_inertia, 0, 1, FieldType::real},
+    {"species", ParticleArray::species, 0, 1, FieldType::int32},
+    {"id", ParticleArray::id, 0, 1, FieldType::int64},
+};
+
 template <class Space>
 struct ParticleState {
-  using Vectors = Kokkos::View<double* [3], Space>;
+  using Records = Kokkos::View<double* [4], Kokkos::LayoutRight, Space>;
+  using Vectors = Kokkos::View<double* [3], Kokkos::LayoutRight, Space>;
   using Scalars = Kokkos::View<double*, Space>;
   using Ints = Kokkos::View<int*, Space>;
   using Ids = Kokkos::View<std::int64_t*, Space>;
 
-  Vectors x, v, w;       // position (lab frame), velocity, angular velocity
-  Vectors force, torque; // from contacts (+ gravity in force); torque excludes rolling
-  Scalars rolling;       // summed rolling-resistance magnitude, applied by the integrator
-  Scalars radius, inv_mass, inv_inertia;
-  Ints material, species;
-  Ids id;                // stable global id 0..n-1, survives re-ordering
+  Records pos;          // x, y, z (lab frame, m), radius (m)
+  Records vel;          // velocity (m/s), inverse mass (1/kg)
+  Records spin;         // angular velocity (rad/s), material index (exact integer)
+  Records load;         // contact force + gravity (N), summed rolling-resistance magnitude (N m)
+  Vectors torque;       // from tangential contact forces (N m); rolling is applied by the integrator
+  Scalars inv_inertia;  // 1 / I (1/(kg m^2))
+  Ints species;         // colour for the mixing analysis
+  Ids id;               // stable global id 0..n-1, survives re-ordering
   int n = 0;
 
   ParticleState() = default;
   explicit ParticleState(int count) { allocate(count); }
 
+  // Calls f(array, view) for every array of the state.
+  template <class F>
+  void for_each_array(F&& f) const {
+    f(ParticleArray::pos, pos);
+    f(ParticleArray::vel, vel);
+    f(ParticleArray::spin, spin);
+    f(ParticleArray::load, load);
+    f(ParticleArray::torque, torque);
+    f(ParticleArray::inv_inertia, inv_inertia);
+    f(ParticleArray::species, species);
+    f(ParticleArray::id, id);
+  }
+
+  // Calls f(a_view, b_view) for every array of two states, pairwise.
+  template <class F>
+  static void zip_arrays(const ParticleState& a, const ParticleState& b, F&& f) {
+    f(a.pos, b.pos);
+    f(a.vel, b.vel);
+    f(a.spin, b.spin);
+    f(a.load, b.load);
+    f(a.torque, b.torque);
+    f(a.inv_inertia, b.inv_inertia);
+    f(a.species, b.species);
+    f(a.id, b.id);
+  }
+
   void allocate(int count) {
     n = count;
-    x = Vectors("tumble::particles::x", n);
-    v = Vectors("tumble::particles::v", n);
-    w = Vectors("tumble::particles::w", n);
-    force = Vectors("tumble::particles::force", n);
+    pos = Records("tumble::particles::pos", n);
+    vel = Records("tumble::particles::vel", n);
+    spin = Records("tumble::particles::spin", n);
+    load = Records("tumble::particles::load", n);
     torque = Vectors("tumble::particles::torque", n);
-    rolling = Scalars("tumble::particles::rolling", n);
-    radius = Scalars("tumble::particles::radius", n);
-    inv_mass = Scalars("tumble::particles::inv_mass", n);
     inv_inertia = Scalars("tumble::particles::inv_inertia", n);
-    material = Ints("tumble::particles::material", n);
     species = Ints("tumble::particles::species", n);
     id = Ids("tumble::particles::id", n);
   }
 
   std::size_t bytes() const {
-    return static_cast<std::size_t>(n) * (19 * sizeof(double) + 2 * sizeof(int) +
-                                          sizeof(std::int64_t));
+    std::size_t total = 0;
+    for_each_array([&](ParticleArray, const auto& view) {
+      total += view.span() * sizeof(typename std::decay_t<decltype(view)>::value_type);
+    });
+    return total;
   }
 };
 
+// A 3-vector stored in the first three columns of row i.
 template <class View>
 KOKKOS_INLINE_FUNCTION Vec3 load3(const View& a, int i) {
   return Vec3{a(i, 0), a(i, 1), a(i, 2)};
@@ -61,6 +134,55 @@ KOKKOS_INLINE_FUNCTION void store3(const View& a, int i, Vec3 value) {
   a(i, 0) = value.x;
   a(i, 1) = value.y;
   a(i, 2) = value.z;
+}
+
+// A particle as a contact partner: the three records of one particle,
+// loaded once per list entry.
+struct PartnerRecord {
+  Vec3 x;
+  double radius;
+  Vec3 v;
+  double inv_mass;
+  Vec3 w;
+  int material;
+};
+
+template <class Space>
+KOKKOS_INLINE_FUNCTION PartnerRecord load_partner(const ParticleState<Space>& p, int j) {
+  PartnerRecord r;
+  r.x = Vec3{p.pos(j, 0), p.pos(j, 1), p.pos(j, 2)};
+  r.radius = p.pos(j, 3);
+  r.v = Vec3{p.vel(j, 0), p.vel(j, 1), p.vel(j, 2)};
+  r.inv_mass = p.vel(j, 3);
+  r.w = Vec3{p.spin(j, 0), p.spin(j, 1), p.spin(j, 2)};
+  r.material = static_cast<int>(p.spin(j, 3));
+  return r;
+}
+
+// Copies row order(a) of `from` into row a of `to` (1-D or 2-D Views).
+template <class View, class Space>
+void permute_rows(const View& from, const View& to, const Kokkos::View<int*, Space>& order, int n) {
+  const int cols = View::rank == 1 ? 1 : static_cast<int>(from.extent(1));
+  Kokkos::parallel_for(
+      "tumble::particles::permute", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int a) {
+        const int i = order(a);
+        if constexpr (View::rank == 1) {
+          to(a) = from(i);
+        } else {
+          for (int k = 0; k < cols; ++k) to(a, k) = from(i, k);
+        }
+      });
+}
+
+// Permutes every particle array: new index a holds old particle order(a).
+// The new arrays are allocated here and the old ones freed: re-ordering is
+// rare (every few list builds), and a permanent second copy would add the
+// whole state's size per particle.
+template <class Space>
+void permute_particles(ParticleState<Space>& p, const Kokkos::View<int*, Space>& order) {
+  ParticleState<Space> q(p.n);
+  ParticleState<Space>::zip_arrays(p, q, [&](const auto& from, const auto& to) { permute_rows(from, to, order, p.n); });
+  p = q;
 }
 
 }  // namespace tumble

@@ -1,7 +1,9 @@
 // walls/wall_forces: contacts of every particle with every wall, through the
 // same law as particle-particle (a wall is a body of infinite radius and
-// mass: R* = R_i, m* = m_i). Adds to the force, torque and rolling set by
-// contacts/pair_forces. One history slot per particle and wall.
+// mass: R* = R_i, m* = m_i). One history slot per particle and wall.
+// `WallContactSum` evaluates the walls of one particle; contacts/pair_forces
+// calls it in the same kernel as the particle's pair contacts (one pass over
+// the particles instead of two), and compute_wall_forces runs it alone.
 //
 // Also the containment check: a particle whose centre is behind a wall
 // surface (phi < 0) or outside a containment grid has left the vessel; the
@@ -9,6 +11,12 @@
 // (one atomic min, so particle and wall always belong together; by global
 // id, so a re-ordering before the check cannot confuse it) for the host to
 // report (checked every few steps, not every step, to avoid a sync).
+//
+// Grid walls are skipped cheaply far from their surface: walls/walls.hpp
+// keeps, per block of cells, a lower bound of phi over the block, and a
+// particle whose block bound exceeds its radius can neither touch the wall
+// nor be behind it. The skip is exact: the full evaluation would have found
+// no overlap either, so results are bitwise those without it.
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <climits>
@@ -22,7 +30,7 @@ namespace tumble {
 
 template <class Space>
 struct WallContacts {
-  Kokkos::View<double* [3], Space> history;        // [i * walls + k]
+  Kokkos::View<double* [3], Kokkos::LayoutRight, Space> history;  // [i * walls + k]
   Kokkos::View<laws::PairParams*, Space> params;  // [particle material * wall materials + wall material]
   int wall_materials = 0;
   Kokkos::View<long long, Space> escape;          // lowest id * walls + wall that escaped; no_escape if none
@@ -31,75 +39,105 @@ struct WallContacts {
   void reset_escape() { Kokkos::deep_copy(escape, no_escape); }
 };
 
+struct WallSum {
+  Vec3 force{0.0, 0.0, 0.0};
+  Vec3 torque{0.0, 0.0, 0.0};
+  double rolling = 0.0;
+};
+
+// Everything a kernel needs to evaluate the wall contacts of one particle.
+template <class Space>
+struct WallContactSum {
+  ParticleState<Space> p;
+  Kokkos::View<WallSpec*, Space> specs;
+  Kokkos::View<double*, Space> phi_all, grad_all;
+  Kokkos::View<float*, Space> bound_all;
+  Kokkos::View<double* [3], Kokkos::LayoutRight, Space> hist;
+  Kokkos::View<laws::PairParams*, Space> params;
+  Kokkos::View<long long, Space> escape;
+  BodyMotion body;
+  double dt;
+  int nw, nwm;
+
+  WallContactSum(const ParticleState<Space>& state, const WallSet<Space>& walls, const WallContacts<Space>& contacts,
+                 const BodyMotion& motion, double step)
+      : p(state), specs(walls.specs), phi_all(walls.phi), grad_all(walls.grad), bound_all(walls.block_bound),
+        hist(contacts.history), params(contacts.params), escape(contacts.escape), body(motion), dt(step),
+        nw(walls.count), nwm(contacts.wall_materials) {}
+
+  KOKKOS_INLINE_FUNCTION void clear(int i, int k) const {
+    hist(i * nw + k, 0) = hist(i * nw + k, 1) = hist(i * nw + k, 2) = 0.0;
+  }
+
+  KOKKOS_INLINE_FUNCTION WallSum operator()(int i) const {
+    WallSum sum;
+    const Vec3 xi = load3(p.pos, i);
+    const double r = p.pos(i, 3);
+    for (int k = 0; k < nw; ++k) {
+      const WallSpec& w = specs(k);
+      const Vec3 xb = w.rotating ? transpose_times(body.rotation, xi - body.centre) + body.centre : xi;
+      double phi;
+      Vec3 grad;
+      if (w.kind == WallKind::plane) {
+        phi = dot(xb - w.point, w.normal);
+        grad = w.normal;
+      } else {
+        const long block = geometry::grid_block_of(w.grid, w.block_cells, w.blocks, xb);
+        if (block >= 0 && static_cast<double>(bound_all(w.bound_offset + block)) > r) {
+          clear(i, k);  // far from this wall: no contact, and on its free side
+          continue;
+        }
+        const auto s = geometry::sample_grid(w.grid, phi_all.data() + w.phi_offset, grad_all.data() + w.grad_offset, xb);
+        if (!s.inside) {
+          if (w.containment) Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
+          clear(i, k);
+          continue;
+        }
+        phi = s.phi;
+        grad = s.gradient;
+      }
+      if (phi < 0.0) Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
+      const double overlap = r - phi;
+      const double g2 = norm2(grad);
+      if (overlap <= 0.0 || !(g2 > 0.0)) {
+        clear(i, k);
+        continue;
+      }
+      const Vec3 g_lab = w.rotating ? body.rotation * grad : grad;
+      laws::ContactGeometry c;
+      c.normal = (-1.0 / std::sqrt(g2)) * g_lab;  // towards the wall
+      c.overlap = overlap;
+      const Vec3 surface = xi + phi * c.normal;
+      const Vec3 v_wall = w.rotating ? body.omega * cross(body.axis, surface - body.centre) : Vec3{0.0, 0.0, 0.0};
+      c.velocity = load3(p.vel, i) + cross(load3(p.spin, i), r * c.normal) - v_wall;
+      c.r_eff = r;
+      c.m_eff = 1.0 / p.vel(i, 3);
+      c.lever = r;
+      c.radius = r;
+      Vec3 delta_t = load3(hist, i * nw + k);
+      const int material = static_cast<int>(p.spin(i, 3));
+      const auto res = laws::contact_response(params(material * nwm + w.material), c, dt, delta_t);
+      store3(hist, i * nw + k, delta_t);
+      sum.force += res.force;
+      sum.torque += res.torque;
+      sum.rolling += res.rolling;
+    }
+    return sum;
+  }
+};
+
+// Adds the wall contacts to the force, torque and rolling already set.
 template <class Space>
 void compute_wall_forces(const ParticleState<Space>& p, const WallSet<Space>& walls, WallContacts<Space>& contacts,
                          const BodyMotion& body, double dt) {
-  const int nw = walls.count;
-  if (nw == 0) return;
-  const auto specs = walls.specs;
-  const auto phi_all = walls.phi;
-  const auto grad_all = walls.grad;
-  const auto hist = contacts.history;
-  const auto params = contacts.params;
-  const int nwm = contacts.wall_materials;
-  const auto escape = contacts.escape;
+  if (walls.count == 0) return;
+  const WallContactSum<Space> walls_of(p, walls, contacts, body, dt);
   Kokkos::parallel_for(
       "tumble::Walls::forces", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
-        const Vec3 xi = load3(p.x, i);
-        const double r = p.radius(i);
-        Vec3 f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
-        double roll = 0.0;
-        for (int k = 0; k < nw; ++k) {
-          const WallSpec& w = specs(k);
-          const Vec3 xb = w.rotating ? transpose_times(body.rotation, xi - body.centre) + body.centre : xi;
-          double phi;
-          Vec3 grad;
-          if (w.kind == WallKind::plane) {
-            phi = dot(xb - w.point, w.normal);
-            grad = w.normal;
-          } else {
-            const auto s = geometry::sample_grid(w.grid, phi_all.data() + w.phi_offset,
-                                                 grad_all.data() + w.grad_offset, xb);
-            if (!s.inside) {
-              if (w.containment) {
-                Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
-              }
-              hist(i * nw + k, 0) = hist(i * nw + k, 1) = hist(i * nw + k, 2) = 0.0;
-              continue;
-            }
-            phi = s.phi;
-            grad = s.gradient;
-          }
-          if (phi < 0.0) {
-            Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
-          }
-          const double overlap = r - phi;
-          const double g2 = norm2(grad);
-          if (overlap <= 0.0 || !(g2 > 0.0)) {
-            hist(i * nw + k, 0) = hist(i * nw + k, 1) = hist(i * nw + k, 2) = 0.0;
-            continue;
-          }
-          const Vec3 g_lab = w.rotating ? body.rotation * grad : grad;
-          laws::ContactGeometry c;
-          c.normal = (-1.0 / std::sqrt(g2)) * g_lab;  // towards the wall
-          c.overlap = overlap;
-          const Vec3 surface = xi + phi * c.normal;
-          const Vec3 v_wall = w.rotating ? body.omega * cross(body.axis, surface - body.centre) : Vec3{0.0, 0.0, 0.0};
-          c.velocity = load3(p.v, i) + cross(load3(p.w, i), r * c.normal) - v_wall;
-          c.r_eff = r;
-          c.m_eff = 1.0 / p.inv_mass(i);
-          c.lever = r;
-          c.radius = r;
-          Vec3 delta_t = load3(hist, i * nw + k);
-          const auto res = laws::contact_response(params(p.material(i) * nwm + w.material), c, dt, delta_t);
-          store3(hist, i * nw + k, delta_t);
-          f += res.force;
-          t += res.torque;
-          roll += res.rolling;
-        }
-        store3(p.force, i, load3(p.force, i) + f);
-        store3(p.torque, i, load3(p.torque, i) + t);
-        p.rolling(i) += roll;
+        const WallSum s = walls_of(i);
+        store3(p.load, i, load3(p.load, i) + s.force);
+        store3(p.torque, i, load3(p.torque, i) + s.torque);
+        p.load(i, 3) += s.rolling;
       });
 }
 
@@ -107,7 +145,7 @@ void compute_wall_forces(const ParticleState<Space>& p, const WallSet<Space>& wa
 template <class Space>
 void permute_wall_history(WallContacts<Space>& contacts, int walls, const Kokkos::View<int*, Space>& order) {
   if (walls == 0) return;
-  Kokkos::View<double* [3], Space> next("tumble::Walls::history", contacts.history.extent(0));
+  Kokkos::View<double* [3], Kokkos::LayoutRight, Space> next("tumble::Walls::history", contacts.history.extent(0));
   const auto old = contacts.history;
   Kokkos::parallel_for(
       "tumble::Walls::permute_history", Kokkos::RangePolicy<Space>(0, static_cast<int>(order.extent(0))),

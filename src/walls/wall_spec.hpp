@@ -18,6 +18,9 @@ struct WallSpec {
   geometry::GridShape grid{};  // grid: node layout (body frame)
   long phi_offset = 0;      // grid: first node in the concatenated phi array
   long grad_offset = 0;     // grid: first node gradient (3 doubles per node)
+  int block_cells = 0;      // grid: cells per axis of a block of the lower-bound table (0: no table)
+  int blocks[3] = {0, 0, 0};  // grid: blocks per axis
+  long bound_offset = 0;    // grid: first block in the concatenated lower-bound array
 };
 
 // State of the rigid body motion at one instant.

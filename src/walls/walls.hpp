@@ -5,6 +5,10 @@
 // the lab frame, and the wall velocity at the contact is omega a x (x - c).
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
 
 #include "walls/wall_spec.hpp"
 
@@ -15,7 +19,40 @@ struct WallSet {
   Kokkos::View<WallSpec*, Space> specs;
   Kokkos::View<double*, Space> phi;   // all grids' node values, concatenated
   Kokkos::View<double*, Space> grad;  // all grids' node gradients
+  // Per block of grid cells, a lower bound of phi over the block (the
+  // minimum of its nodes, rounded down to float): trilinear interpolation
+  // never goes below its nodes, so a particle in a block whose bound
+  // exceeds its radius cannot touch that wall (walls/wall_forces.hpp).
+  Kokkos::View<float*, Space> block_bound;
   int count = 0;
 };
+
+// Cells per axis of a lower-bound block: 4 cells of the 0.2-radius grids
+// of the study are 0.8 radii, so most particles of a bed are skipped, and
+// the table is 1/64 of the grid.
+inline constexpr int wall_block_cells = 4;
+
+// The lower-bound table of one grid (host): blocks per axis into `blocks`,
+// bounds appended to `out`.
+inline void append_block_bounds(const geometry::GridShape& g, const std::vector<double>& phi, int blocks[3],
+                                std::vector<float>& out) {
+  const int b = wall_block_cells;
+  for (int a = 0; a < 3; ++a) blocks[a] = (g.n[a] - 2) / b + 1;  // cells 0..n-2
+  const std::size_t first = out.size();
+  out.resize(first + std::size_t(blocks[0]) * blocks[1] * blocks[2]);
+  for (int bk = 0; bk < blocks[2]; ++bk)
+    for (int bj = 0; bj < blocks[1]; ++bj)
+      for (int bi = 0; bi < blocks[0]; ++bi) {
+        double m = std::numeric_limits<double>::max();
+        // Nodes of the block's cells: cell c spans nodes c and c + 1.
+        for (int k = bk * b; k <= std::min(bk * b + b, g.n[2] - 1); ++k)
+          for (int j = bj * b; j <= std::min(bj * b + b, g.n[1] - 1); ++j)
+            for (int i = bi * b; i <= std::min(bi * b + b, g.n[0] - 1); ++i)
+              m = std::min(m, phi[geometry::grid_node_index(g, i, j, k)]);
+        float f = static_cast<float>(m);
+        if (static_cast<double>(f) > m) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+        out[first + bi + std::size_t(blocks[0]) * (bj + std::size_t(blocks[1]) * bk)] = f;
+      }
+}
 
 }  // namespace tumble

@@ -1,0 +1,19 @@
+// integration/device_info: what a backend runs on, and how fast it copies
+// memory, for `tumble bench` and `tumble info`. Plain interface; the Kokkos
+// side is device_info.cpp.
+#pragma once
+#include <cstddef>
+#include <string>
+
+namespace tumble {
+
+// "NVIDIA H100 80GB HBM3 (device 0)" for CUDA; the CPU model and thread
+// count for OpenMP and Serial.
+std::string device_description(const std::string& backend);
+
+// Device-to-device copy bandwidth in bytes per second (bytes read plus bytes
+// written, per second), the best of a few copies of `bytes` bytes in the
+// backend's memory space.
+double copy_bandwidth(const std::string& backend, std::size_t bytes);
+
+}  // namespace tumble
