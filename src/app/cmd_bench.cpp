@@ -128,8 +128,8 @@ Row time_backend(const std::string& backend, const BlenderWorld& world, const Si
   row.walls_us = split.wall_seconds * 1e6;
   row.builds_per_step = o.steps > 0 ? double(builds) / o.steps : 0.0;
   row.entries_per_particle = double(e->neighbour_entries()) / std::max(1, row.particles);
-  row.bytes_per_particle = double(e->device_bytes() - world.grid_bytes) / std::max(1, row.particles);
-  row.grid_mib = world.grid_bytes / 1048576.0;
+  row.bytes_per_particle = double(e->device_bytes() - e->wall_grid_bytes()) / std::max(1, row.particles);
+  row.grid_mib = e->wall_grid_bytes() / 1048576.0;
   row.copy_bandwidth = copy_bandwidth(backend, std::size_t(256) << 20);
   const double floor_seconds = row.copy_bandwidth > 0 ? bytes_per_step(*e) / row.copy_bandwidth : 0.0;
   row.floor_fraction = seconds > 0 ? floor_seconds * o.steps / seconds : 0.0;

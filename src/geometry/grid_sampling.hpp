@@ -57,11 +57,14 @@ TUMBLE_HD long long grid_block_of(const GridShape& g, int block_cells, const int
   return i + static_cast<long long>(blocks[0]) * (j + static_cast<long long>(blocks[1]) * k);
 }
 
-// Trilinear interpolation of phi. With grad (3 doubles per node, xyz
+// Trilinear interpolation of phi. With grad (3 values per node, xyz
 // interleaved) the node gradients are interpolated the same way; without it
 // the gradient is the exact gradient of the trilinear interpolant, which is
 // discontinuous across cell faces.
-TUMBLE_HD GridSample sample_grid(const GridShape& g, const double* phi, const double* grad, Vec3 p) {
+// Node values may be stored as double (host geometry) or float (the device
+// copies of walls/walls.hpp); the interpolation is always in double.
+template <class T>
+TUMBLE_HD GridSample sample_grid(const GridShape& g, const T* phi, const T* grad, Vec3 p) {
   GridSample s{0.0, {0.0, 0.0, 0.0}, false};
   if (g.n[0] < 2 || g.n[1] < 2 || g.n[2] < 2 || !(g.spacing > 0.0)) return s;
   const double inv_h = 1.0 / g.spacing;

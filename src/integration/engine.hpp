@@ -64,7 +64,8 @@ class Engine {
   // Throws RunAborted when a particle left the vessel or the state holds a NaN/inf.
   virtual void check_health() const = 0;
 
-  virtual std::size_t device_bytes() const = 0;
+  virtual std::size_t device_bytes() const = 0;     // everything, the wall grids included
+  virtual std::size_t wall_grid_bytes() const = 0;  // the wall grids alone
   virtual int neighbour_entries() const = 0;
   // (row id, partner id) in list order, global ids.
   virtual std::vector<std::array<std::int64_t, 2>> neighbour_pairs() const = 0;

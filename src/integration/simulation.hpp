@@ -75,7 +75,8 @@ class Simulation {
 
   double kinetic_energy() const;
   double max_overlap() const;
-  std::size_t device_bytes() const;
+  std::size_t device_bytes() const;     // everything, the wall grids included
+  std::size_t wall_grid_bytes() const;  // the wall grids and their lower-bound tables
 
   // Throws RunAborted when a particle left the vessel or the state holds a
   // NaN/inf; called every model.check_every steps and at output times.

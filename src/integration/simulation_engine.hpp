@@ -41,6 +41,7 @@ class SimulationEngine final : public Engine {
   void check_health() const override { sim_.check_health(); }
 
   std::size_t device_bytes() const override { return sim_.device_bytes(); }
+  std::size_t wall_grid_bytes() const override { return sim_.wall_grid_bytes(); }
   int neighbour_entries() const override { return sim_.neighbour_entries(); }
   std::vector<std::array<std::int64_t, 2>> neighbour_pairs() const override { return sim_.neighbour_pairs(); }
   ForceProfile profile_forces(int repeats) override {

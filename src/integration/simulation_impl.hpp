@@ -102,8 +102,8 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
   walls_.specs = Kokkos::View<WallSpec*, Space>("tumble::Walls::specs", std::max(1, walls_.count));
   std::size_t nodes = 0;
   for (const auto& w : model.walls) nodes += w.phi.size();
-  walls_.phi = Kokkos::View<double*, Space>("tumble::Walls::phi", std::max<std::size_t>(1, nodes));
-  walls_.grad = Kokkos::View<double*, Space>("tumble::Walls::grad", std::max<std::size_t>(1, 3 * nodes));
+  walls_.phi = Kokkos::View<float*, Space>("tumble::Walls::phi", std::max<std::size_t>(1, nodes));
+  walls_.grad = Kokkos::View<float*, Space>("tumble::Walls::grad", std::max<std::size_t>(1, 3 * nodes));
   std::vector<float> bounds;
   {
     auto specs = Kokkos::create_mirror_view(walls_.specs);
@@ -120,9 +120,9 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
         s.grad_offset = static_cast<long>(3 * at);
         s.block_cells = wall_block_cells;
         s.bound_offset = static_cast<long>(bounds.size());
-        append_block_bounds(s.grid, w.phi, s.blocks, bounds);
-        std::copy(w.phi.begin(), w.phi.end(), phi.data() + at);
+        std::copy(w.phi.begin(), w.phi.end(), phi.data() + at);  // rounded to float here
         std::copy(w.grad.begin(), w.grad.end(), grad.data() + 3 * at);
+        append_block_bounds(s.grid, phi.data() + at, s.blocks, bounds);
         at += w.phi.size();
       }
       specs(k) = s;
@@ -442,9 +442,13 @@ double Simulation<Space>::max_overlap() const {
 }
 
 template <class Space>
+std::size_t Simulation<Space>::wall_grid_bytes() const {
+  return (walls_.phi.extent(0) + walls_.grad.extent(0) + walls_.block_bound.extent(0)) * sizeof(float);
+}
+
+template <class Space>
 std::size_t Simulation<Space>::device_bytes() const {
-  return p_.bytes() + list_.bytes() + walls_.phi.extent(0) * 4 * sizeof(double) +
-         walls_.block_bound.extent(0) * sizeof(float) +
+  return p_.bytes() + list_.bytes() + wall_grid_bytes() +
          wall_contacts_.history.extent(0) * 3 * sizeof(double) +
          (grid_.cell_start.extent(0) + 2 * grid_.cell_of.extent(0)) * sizeof(int);
 }

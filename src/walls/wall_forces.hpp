@@ -50,7 +50,7 @@ template <class Space>
 struct WallContactSum {
   ParticleState<Space> p;
   Kokkos::View<WallSpec*, Space> specs;
-  Kokkos::View<double*, Space> phi_all, grad_all;
+  Kokkos::View<float*, Space> phi_all, grad_all;
   Kokkos::View<float*, Space> bound_all;
   Kokkos::View<double* [3], Kokkos::LayoutRight, Space> hist;
   Kokkos::View<laws::PairParams*, Space> params;

@@ -17,8 +17,12 @@ namespace tumble {
 template <class Space>
 struct WallSet {
   Kokkos::View<WallSpec*, Space> specs;
-  Kokkos::View<double*, Space> phi;   // all grids' node values, concatenated
-  Kokkos::View<double*, Space> grad;  // all grids' node gradients
+  // All grids' node values and gradients, concatenated, in single
+  // precision: half the memory and traffic of double, and near the surface,
+  // where contacts read it, phi is small so its float rounding is about
+  // 1e-7 of a millimetre-sized value (1e-10 m), far below any overlap.
+  Kokkos::View<float*, Space> phi;
+  Kokkos::View<float*, Space> grad;
   // Per block of grid cells, a lower bound of phi over the block (the
   // minimum of its nodes, rounded down to float): trilinear interpolation
   // never goes below its nodes, so a particle in a block whose bound
@@ -32,10 +36,9 @@ struct WallSet {
 // the table is 1/64 of the grid.
 inline constexpr int wall_block_cells = 4;
 
-// The lower-bound table of one grid (host): blocks per axis into `blocks`,
-// bounds appended to `out`.
-inline void append_block_bounds(const geometry::GridShape& g, const std::vector<double>& phi, int blocks[3],
-                                std::vector<float>& out) {
+// The lower-bound table of one grid (host) from the node values as the
+// device stores them: blocks per axis into `blocks`, bounds appended to `out`.
+inline void append_block_bounds(const geometry::GridShape& g, const float* phi, int blocks[3], std::vector<float>& out) {
   const int b = wall_block_cells;
   for (int a = 0; a < 3; ++a) blocks[a] = (g.n[a] - 2) / b + 1;  // cells 0..n-2
   const std::size_t first = out.size();
@@ -43,15 +46,13 @@ inline void append_block_bounds(const geometry::GridShape& g, const std::vector<
   for (int bk = 0; bk < blocks[2]; ++bk)
     for (int bj = 0; bj < blocks[1]; ++bj)
       for (int bi = 0; bi < blocks[0]; ++bi) {
-        double m = std::numeric_limits<double>::max();
+        float m = std::numeric_limits<float>::max();
         // Nodes of the block's cells: cell c spans nodes c and c + 1.
         for (int k = bk * b; k <= std::min(bk * b + b, g.n[2] - 1); ++k)
           for (int j = bj * b; j <= std::min(bj * b + b, g.n[1] - 1); ++j)
             for (int i = bi * b; i <= std::min(bi * b + b, g.n[0] - 1); ++i)
               m = std::min(m, phi[geometry::grid_node_index(g, i, j, k)]);
-        float f = static_cast<float>(m);
-        if (static_cast<double>(f) > m) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-        out[first + bi + std::size_t(blocks[0]) * (bj + std::size_t(blocks[1]) * bk)] = f;
+        out[first + bi + std::size_t(blocks[0]) * (bj + std::size_t(blocks[1]) * bk)] = m;
       }
 }
 

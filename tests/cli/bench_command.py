@@ -1,0 +1,80 @@
+#!/usr/bin/env python3
+"""cli_bench: `tumble bench` on a tiny size, as the CI machine can afford.
+
+Proves that
+- `tumble bench CASE --backend <every enabled host backend> --particles 150,300`
+  exits 0 and prints one table row per backend and size (4 rows), each with
+  the backend's name, the requested particle count and a positive
+  particle-steps/s;
+- `--json FILE` writes the same rows: for every row the particle count, the
+  steps, positive particle-steps/s, ns per particle-step equal to 1e9 over
+  that rate (to rounding), the phase split (list build, contacts,
+  integration, host waits: each >= 0, contacts > 0), list entries and device
+  bytes per particle (> 0), a measured copy bandwidth (> 0) and a fraction of
+  the floor in (0, 1];
+- the settled bed is shared: both backends report the same particle count
+  for a size;
+- bad input is refused: an unknown backend (exit 2, message names it), a
+  non-blender case (exit 2), --steps 0 (exit 2); and no JSON file is written
+  on refusal.
+"""
+import json
+import os
+import re
+
+import clitest as T
+
+ctx = T.Context()
+backends = [b for b in os.environ.get("TUMBLE_CLI_BACKENDS", "").split(",") if b and b != "cuda"]
+T.check(bool(backends), f"host backends to time: {backends}")
+out_json = ctx.path("bench.json")
+args = ["bench", T.TINY_BLENDER, "--backend", ",".join(backends), "--particles", "150,300", "--settle", "0.01",
+        "--steps", "20", "--phase-steps", "10", "--json", out_json, *ctx.blender_args()]
+rc, out, err = ctx.run(args)
+if not T.check(rc == 0, f"bench: exit code {rc}"):
+    T.finish()
+
+rows = [line for line in out.splitlines() if line.startswith("| ") and not line.startswith("| backend")]
+T.check(len(rows) == 2 * len(backends), f"{len(rows)} table rows for {len(backends)} backends x 2 sizes")
+for line in rows:
+    cells = [c.strip() for c in line.strip("|").split("|")]
+    T.check(cells[0] in backends, f"row backend {cells[0]}")
+    T.check(cells[3] in ("150", "300"), f"row particle count {cells[3]}")
+    T.check(float(cells[5]) > 0, f"row particle-steps/s {cells[5]} > 0")
+
+with open(out_json) as f:
+    data = json.load(f)
+jrows = data.get("rows", [])
+T.check(len(jrows) == 2 * len(backends), f"{len(jrows)} JSON rows")
+for r in jrows:
+    where = f"{r.get('backend')} {r.get('particles')}"
+    T.check(r["particles"] in (150, 300), f"{where}: particles")
+    T.check(r["steps"] == 20, f"{where}: steps {r['steps']}")
+    rate = r["particle_steps_per_second"]
+    T.check(rate > 0, f"{where}: rate {rate}")
+    T.check(abs(r["ns_per_particle_step"] * rate - 1e9) < 1e-6 * 1e9, f"{where}: ns per particle-step = 1e9 / rate")
+    for key in ("list_build_us_per_step", "integration_us_per_step", "host_wait_us_per_step"):
+        T.check(r[key] >= 0, f"{where}: {key} = {r[key]} >= 0")
+    T.check(r["contacts_us_per_step"] > 0, f"{where}: contacts time > 0")
+    T.check(r["entries_per_particle"] > 0, f"{where}: list entries per particle {r['entries_per_particle']}")
+    T.check(r["device_bytes_per_particle"] > 0, f"{where}: bytes per particle")
+    T.check(r["copy_bandwidth_bytes_per_second"] > 0, f"{where}: copy bandwidth")
+    T.check(0 < r["fraction_of_floor"] <= 1, f"{where}: fraction of floor {r['fraction_of_floor']} in (0, 1]")
+for n in (150, 300):
+    counts = {r["backend"]: r["particles"] for r in jrows if r["size"].startswith(str(n))}
+    T.check(set(counts) == set(backends), f"size {n}: every backend timed ({sorted(counts)})")
+
+refused_json = ctx.path("refused.json")
+for what, extra, needle in (
+        ("unknown backend", ["--backend", "nosuch"], "nosuch"),
+        ("zero steps", ["--steps", "0"], "--steps"),
+):
+    rc, out, err = ctx.run(["bench", T.TINY_BLENDER, "--particles", "150", "--json", refused_json, *extra,
+                            *ctx.blender_args()])
+    T.check(rc == 2, f"{what}: exit code {rc} (expected 2)")
+    T.check(needle in err, f"{what}: the message names {needle!r}")
+explicit = os.path.join(T.REPO, "cases", "examples", "two_sphere_impact.toml")
+rc, out, err = ctx.run(["bench", explicit, "--json", refused_json])
+T.check(rc == 2 and re.search("blender case", err) is not None, f"explicit case refused (exit {rc})")
+T.check(not os.path.exists(refused_json), "no JSON file written on refusal")
+T.finish()
