@@ -159,18 +159,22 @@ KOKKOS_INLINE_FUNCTION PartnerRecord load_partner(const ParticleState<Space>& p,
   return r;
 }
 
-// Copies row order(a) of `from` into row a of `to` (1-D or 2-D Views).
+// Copies row order(a) of `from` into row a of `to` (1-D or 2-D Views; two
+// overloads because nvcc refuses a lambda capture inside `if constexpr`).
 template <class View, class Space>
-void permute_rows(const View& from, const View& to, const Kokkos::View<int*, Space>& order, int n) {
-  const int cols = View::rank == 1 ? 1 : static_cast<int>(from.extent(1));
+void permute_rows(const View& from, const View& to, const Kokkos::View<int*, Space>& order, int n,
+                  std::integral_constant<int, 1>) {
+  Kokkos::parallel_for(
+      "tumble::particles::permute", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int a) { to(a) = from(order(a)); });
+}
+template <class View, class Space>
+void permute_rows(const View& from, const View& to, const Kokkos::View<int*, Space>& order, int n,
+                  std::integral_constant<int, 2>) {
+  const int cols = static_cast<int>(from.extent(1));
   Kokkos::parallel_for(
       "tumble::particles::permute", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int a) {
         const int i = order(a);
-        if constexpr (View::rank == 1) {
-          to(a) = from(i);
-        } else {
-          for (int k = 0; k < cols; ++k) to(a, k) = from(i, k);
-        }
+        for (int k = 0; k < cols; ++k) to(a, k) = from(i, k);
       });
 }
 
@@ -181,7 +185,10 @@ void permute_rows(const View& from, const View& to, const Kokkos::View<int*, Spa
 template <class Space>
 void permute_particles(ParticleState<Space>& p, const Kokkos::View<int*, Space>& order) {
   ParticleState<Space> q(p.n);
-  ParticleState<Space>::zip_arrays(p, q, [&](const auto& from, const auto& to) { permute_rows(from, to, order, p.n); });
+  ParticleState<Space>::zip_arrays(p, q, [&](const auto& from, const auto& to) {
+    using View = std::decay_t<decltype(from)>;
+    permute_rows(from, to, order, p.n, std::integral_constant<int, static_cast<int>(View::rank)>{});
+  });
   p = q;
 }
 
