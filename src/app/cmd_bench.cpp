@@ -25,12 +25,10 @@
 #include "app/blender_setup.hpp"
 #include "app/commands.hpp"
 #include "config/case_file.hpp"
-#include "core/backend.hpp"
 #include "core/error.hpp"
 #include "integration/device_info.hpp"
 #include "integration/engine.hpp"
 #include "io/atomic_file.hpp"
-#include "tumble/backend_list.hpp"
 
 namespace tumble::app {
 namespace {
@@ -185,8 +183,8 @@ std::string rows_json(const std::vector<Row>& rows, const BenchOptions& o) {
 
 int run_bench(const BenchOptions& o) {
   std::vector<std::string> backends = o.backends;
-  if (backends.empty()) backends.assign(std::begin(enabled_backend_names), std::end(enabled_backend_names));
-  for (const auto& b : backends) check_backend_name(b);
+  if (backends.empty()) backends = enabled_backends();
+  for (const auto& b : backends) require_backend(b);
   if (o.steps < 1 || o.phase_steps < 1) throw InputError("--steps and --phase-steps must be at least 1");
   if (!(o.settle >= 0)) throw InputError("--settle must be >= 0 s");
   std::vector<Row> rows;

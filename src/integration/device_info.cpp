@@ -4,6 +4,7 @@
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "core/backend.hpp"
@@ -59,6 +60,12 @@ struct Bandwidth {
 };
 
 }  // namespace
+
+std::vector<std::string> enabled_backends() {
+  return std::vector<std::string>(std::begin(enabled_backend_names), std::end(enabled_backend_names));
+}
+
+void require_backend(const std::string& backend) { check_backend_name(backend); }
 
 std::string device_description(const std::string& backend) { return with_backend(backend, Describe{}); }
 

@@ -4,8 +4,14 @@
 #pragma once
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace tumble {
+
+// The backends of this build, fastest first ("cuda", "openmp", "serial").
+std::vector<std::string> enabled_backends();
+// Throws InputError naming the enabled backends unless `backend` is one.
+void require_backend(const std::string& backend);
 
 // "NVIDIA H100 80GB HBM3 (device 0)" for CUDA; the CPU model and thread
 // count for OpenMP and Serial.
