@@ -26,19 +26,6 @@ double grid_spacing(const config::CaseConfig& c) {
   return b.grid_spacing > 0 ? b.grid_spacing : 0.5 * r_min;
 }
 
-WallInput grid_wall(const geometry::SdfGrid& g, const char* name, int material, bool containment) {
-  WallInput w;
-  w.name = name;
-  w.spec.kind = WallKind::grid;
-  w.spec.material = material;
-  w.spec.rotating = true;
-  w.spec.containment = containment;
-  w.spec.grid = g.shape;
-  w.phi = g.phi;
-  w.grad = g.grad;
-  return w;
-}
-
 Vec3 rotation_axis(const config::BlenderConfig& b) {
   const double a = b.axis_offset_deg * M_PI / 180.0;
   return Vec3{std::cos(a), std::sin(a), 0.0};
@@ -82,8 +69,8 @@ void add_vessel_walls(const config::CaseConfig& c, BlenderWorld& world, std::vec
   world.free_volume = geometry::free_volume(grids.vessel) - (grids.has_baffle ? geometry::solid_volume(grids.baffle) : 0.0);
   world.closed_form_volume = grids.closed_form_volume;
   world.grid_bytes = geometry::memory_bytes(grids.vessel) + (grids.has_baffle ? geometry::memory_bytes(grids.baffle) : 0);
-  world.model.walls.push_back(grid_wall(grids.vessel, "vessel", wall_material, true));
-  if (grids.has_baffle) world.model.walls.push_back(grid_wall(grids.baffle, "baffle", wall_material, false));
+  world.model.walls.push_back(rotating_grid_wall(grids.vessel, "vessel", wall_material, true));
+  if (grids.has_baffle) world.model.walls.push_back(rotating_grid_wall(grids.baffle, "baffle", wall_material, false));
   log.push_back("geometry: free volume " + std::to_string(world.free_volume * 1e3) + " L from the grid (closed form " +
                 std::to_string(world.closed_form_volume * 1e3) + " L), spacing " +
                 std::to_string(world.grid_spacing * 1e3) + " mm");
@@ -250,6 +237,19 @@ analysis::MixingSample mixing_sample(const std::vector<std::array<double, 3>>& b
   s.axial = analysis::lacey_axial(body, species, axis, centre, cells);
   s.radial = analysis::lacey_radial(body, species, axis, centre, cells);
   return s;
+}
+
+WallInput rotating_grid_wall(const geometry::SdfGrid& g, const char* name, int material, bool containment) {
+  WallInput w;
+  w.name = name;
+  w.spec.kind = WallKind::grid;
+  w.spec.material = material;
+  w.spec.rotating = true;
+  w.spec.containment = containment;
+  w.spec.grid = g.shape;
+  w.phi = g.phi;
+  w.grad = g.grad;
+  return w;
 }
 
 }  // namespace tumble::app

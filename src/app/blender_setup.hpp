@@ -37,6 +37,9 @@ struct BlenderWorld {
 // Builds the walls and the filling. `log` receives one line per stage.
 BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::string>& log);
 
+// A grid wall that turns with the blender body, from a voxelised grid.
+WallInput rotating_grid_wall(const geometry::SdfGrid& g, const char* name, int material, bool containment);
+
 // Only the geometry (for `tumble geometry` and for tests).
 struct VesselGrids {
   geometry::SdfGrid vessel, baffle;

@@ -27,14 +27,12 @@ struct PairTable {
 };
 
 // Geometry of the contact of particle `self` with particle `other` as seen
-// from `self`. Written so that swapping the two gives the exact negatives
-// (normal, relative velocity), see neighbour_list.hpp.
-KOKKOS_INLINE_FUNCTION bool pair_geometry(const PartnerRecord& self, const PartnerRecord& other,
+// from `self`, given d = x_other - x_self and |d|^2 < (R_self + R_other)^2.
+// Written so that swapping the two gives the exact negatives (normal,
+// relative velocity), see neighbour_list.hpp.
+KOKKOS_INLINE_FUNCTION void pair_geometry(const PartnerRecord& self, const PartnerRecord& other, Vec3 d, double dist2,
                                           laws::ContactGeometry& g) {
-  const Vec3 d = other.x - self.x;
   const double sum = self.radius + other.radius;
-  const double dist2 = norm2(d);
-  if (dist2 >= sum * sum) return false;
   const double dist = std::sqrt(dist2);
   g.normal = (1.0 / dist) * d;
   g.overlap = sum - dist;
@@ -45,22 +43,27 @@ KOKKOS_INLINE_FUNCTION bool pair_geometry(const PartnerRecord& self, const Partn
   g.m_eff = 1.0 / (self.inv_mass + other.inv_mass);
   g.lever = self.radius;
   g.radius = self.radius;
-  return true;
 }
 
-// Evaluates list entry e (particle `self` with partner `other`) and updates
-// its history; false when the pair does not touch (the history is then
-// dropped).
-template <class Hist>
-KOKKOS_INLINE_FUNCTION bool evaluate_entry(const PartnerRecord& self, const PartnerRecord& other, const Hist& hist,
-                                           const laws::PairParams& params, int e, double dt, laws::ContactGeometry& g,
-                                           laws::ContactResponse& r) {
-  if (!pair_geometry(self, other, g)) {
+// Evaluates list entry e (particle `self` with partner j, loaded into
+// `other`) and updates its history; false when the pair does not touch (the
+// history is then dropped, and j's velocity and spin are never read).
+template <class Space, class Hist, class Params>
+KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const PartnerRecord& self, int j,
+                                           const Hist& hist, const Params& params, int materials, int e, double dt,
+                                           PartnerRecord& other, laws::ContactGeometry& g, laws::ContactResponse& r) {
+  load_position(p, j, other);
+  const Vec3 d = other.x - self.x;
+  const double sum = self.radius + other.radius;
+  const double dist2 = norm2(d);
+  if (dist2 >= sum * sum) {
     hist(e, 0) = hist(e, 1) = hist(e, 2) = 0.0;
     return false;
   }
+  load_motion(p, j, other);
+  pair_geometry(self, other, d, dist2, g);
   Vec3 delta_t = load3(hist, e);
-  r = laws::contact_response(params, g, dt, delta_t);
+  r = laws::contact_response(params(self.material * materials + other.material), g, dt, delta_t);
   store3(hist, e, delta_t);
   return true;
 }
@@ -84,10 +87,10 @@ void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<S
           Vec3 t{0.0, 0.0, 0.0};
           double roll = 0.0;
           for (int e = off(i); e < off(i + 1); ++e) {
-            const PartnerRecord other = load_partner(p, part(e));
+            PartnerRecord other;
             laws::ContactGeometry g;
             laws::ContactResponse r;
-            if (!evaluate_entry(self, other, hist, params(self.material * nm + other.material), e, dt, g, r)) continue;
+            if (!evaluate_entry(p, self, part(e), hist, params, nm, e, dt, other, g, r)) continue;
             f += r.force;
             t += r.torque;
             roll += r.rolling;
@@ -132,11 +135,11 @@ void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<S
             hist(e, 0) = hist(e, 1) = hist(e, 2) = 0.0;
             continue;
           }
-          const PartnerRecord other = load_partner(p, j);
+          PartnerRecord other;
           laws::ContactGeometry g;
           laws::ContactResponse r;
+          if (!evaluate_entry(p, self, j, hist, params, nm, e, dt, other, g, r)) continue;
           const laws::PairParams& pp = params(self.material * nm + other.material);
-          if (!evaluate_entry(self, other, hist, pp, e, dt, g, r)) continue;
           f += r.force;
           t += r.torque;
           roll += r.rolling;

@@ -12,26 +12,12 @@
 #include <vector>
 
 #include "integration/checkpoint_data.hpp"
-#include "integration/phase_times.hpp"
+#include "integration/run_figures.hpp"
 #include "model/model.hpp"
 #include "model/rotation_schedule.hpp"
 #include "walls/wall_spec.hpp"
 
 namespace tumble {
-
-// The time loop's counters, copied out of the engine.
-struct EngineCounters {
-  long steps = 0;
-  long list_builds = 0;
-  long reorders = 0;
-};
-
-// Seconds for `repeats` evaluations of each force stage (benchmarks).
-struct ForceProfile {
-  double pair_seconds = 0;   // particle-particle contacts
-  double wall_seconds = 0;   // wall contacts
-  double build_seconds = 0;  // one neighbour-list rebuild without re-ordering
-};
 
 class Engine {
  public:
@@ -45,7 +31,7 @@ class Engine {
   virtual long step_count() const = 0;
   virtual double dt() const = 0;          // s
   virtual int particle_count() const = 0;
-  virtual EngineCounters counters() const = 0;
+  virtual StepCounters counters() const = 0;
   virtual BodyMotion body_motion() const = 0;
 
   virtual HostParticles download() const = 0;

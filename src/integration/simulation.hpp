@@ -13,19 +13,13 @@
 #include "contacts/neighbour_list.hpp"
 #include "contacts/pair_forces.hpp"
 #include "integration/checkpoint_data.hpp"
-#include "integration/phase_times.hpp"
+#include "integration/run_figures.hpp"
 #include "model/model.hpp"
 #include "particles/particle_state.hpp"
 #include "walls/wall_forces.hpp"
 #include "walls/walls.hpp"
 
 namespace tumble {
-
-struct StepCounters {
-  long steps = 0;
-  long list_builds = 0;
-  long reorders = 0;
-};
 
 template <class Space>
 class Simulation {
@@ -63,10 +57,7 @@ class Simulation {
   // contacts separately, and list rebuilds (fenced; for benchmarks). The
   // contact histories are restored afterwards; the rebuilds move the
   // displacement reference, so the run's later rebuild times shift.
-  struct ForceTimes {
-    double pair_seconds, wall_seconds, build_seconds;  // build: one list rebuild without re-ordering
-  };
-  ForceTimes profile_forces(int repeats);
+  ForceProfile profile_forces(int repeats);
 
   // The neighbour list as (row id, partner id) pairs, global ids, in list
   // order; the atomic mode's non-owner entries included (tests compare it

@@ -21,10 +21,7 @@ class SimulationEngine final : public Engine {
   long step_count() const override { return sim_.step_count(); }
   double dt() const override { return sim_.dt(); }
   int particle_count() const override { return sim_.particle_count(); }
-  EngineCounters counters() const override {
-    const auto& c = sim_.counters();
-    return {c.steps, c.list_builds, c.reorders};
-  }
+  StepCounters counters() const override { return sim_.counters(); }
   BodyMotion body_motion() const override { return sim_.body_motion(); }
 
   HostParticles download() const override { return sim_.download(); }
@@ -44,10 +41,7 @@ class SimulationEngine final : public Engine {
   std::size_t wall_grid_bytes() const override { return sim_.wall_grid_bytes(); }
   int neighbour_entries() const override { return sim_.neighbour_entries(); }
   std::vector<std::array<std::int64_t, 2>> neighbour_pairs() const override { return sim_.neighbour_pairs(); }
-  ForceProfile profile_forces(int repeats) override {
-    const auto t = sim_.profile_forces(repeats);
-    return {t.pair_seconds, t.wall_seconds, t.build_seconds};
-  }
+  ForceProfile profile_forces(int repeats) override { return sim_.profile_forces(repeats); }
 
   void time_phases(bool on) override { sim_.time_phases(on); }
   PhaseTimes phase_times() const override { return sim_.phase_times(); }

@@ -362,7 +362,7 @@ void Simulation<Space>::set_species_by_id(const std::vector<int>& species_of_id)
 }
 
 template <class Space>
-typename Simulation<Space>::ForceTimes Simulation<Space>::profile_forces(int repeats) {
+ForceProfile Simulation<Space>::profile_forces(int repeats) {
   decltype(list_.history) pair_history("tumble::profile::pair_history", list_.history.extent(0));
   decltype(wall_contacts_.history) wall_history("tumble::profile::wall_history", wall_contacts_.history.extent(0));
   WallSet<Space> no_walls = walls_;  // the pair contacts alone
@@ -376,7 +376,8 @@ typename Simulation<Space>::ForceTimes Simulation<Space>::profile_forces(int rep
     compute_contact_forces(p_, list_, pairs_, no_walls, wall_contacts_, motion, model_.gravity, model_.dt,
                            model_.accumulation);
   Kokkos::fence();
-  ForceTimes t{timer.seconds() / repeats, 0.0, 0.0};
+  ForceProfile t;
+  t.pair_seconds = timer.seconds() / repeats;
   timer.reset();
   for (int r = 0; r < repeats; ++r) compute_wall_forces(p_, walls_, wall_contacts_, motion, model_.dt);
   Kokkos::fence();

@@ -136,8 +136,9 @@ KOKKOS_INLINE_FUNCTION void store3(const View& a, int i, Vec3 value) {
   a(i, 2) = value.z;
 }
 
-// A particle as a contact partner: the three records of one particle,
-// loaded once per list entry.
+// A particle as a contact partner: its three records, loaded once per list
+// entry, the position record first: most entries of a list with a skin do
+// not touch, and for those the other two records are never read.
 struct PartnerRecord {
   Vec3 x;
   double radius;
@@ -148,14 +149,24 @@ struct PartnerRecord {
 };
 
 template <class Space>
-KOKKOS_INLINE_FUNCTION PartnerRecord load_partner(const ParticleState<Space>& p, int j) {
-  PartnerRecord r;
+KOKKOS_INLINE_FUNCTION void load_position(const ParticleState<Space>& p, int j, PartnerRecord& r) {
   r.x = Vec3{p.pos(j, 0), p.pos(j, 1), p.pos(j, 2)};
   r.radius = p.pos(j, 3);
+}
+
+template <class Space>
+KOKKOS_INLINE_FUNCTION void load_motion(const ParticleState<Space>& p, int j, PartnerRecord& r) {
   r.v = Vec3{p.vel(j, 0), p.vel(j, 1), p.vel(j, 2)};
   r.inv_mass = p.vel(j, 3);
   r.w = Vec3{p.spin(j, 0), p.spin(j, 1), p.spin(j, 2)};
   r.material = static_cast<int>(p.spin(j, 3));
+}
+
+template <class Space>
+KOKKOS_INLINE_FUNCTION PartnerRecord load_partner(const ParticleState<Space>& p, int j) {
+  PartnerRecord r;
+  load_position(p, j, r);
+  load_motion(p, j, r);
   return r;
 }
 

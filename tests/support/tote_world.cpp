@@ -1,6 +1,8 @@
 // tests/support/tote_world: see tote_world.hpp. Host only (Eigen, geometry).
 #include "support/tote_world.hpp"
 
+#include "app/blender_setup.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -46,18 +48,6 @@ const geometry::SdfGrid& grid_of(bool baffle, double spacing, double margin) {
   return at->second;
 }
 
-WallInput grid_wall(const geometry::SdfGrid& g, const char* name, bool containment) {
-  WallInput w;
-  w.name = name;
-  w.spec.kind = WallKind::grid;
-  w.spec.material = 0;
-  w.spec.rotating = true;
-  w.spec.containment = containment;
-  w.spec.grid = g.shape;
-  w.phi = g.phi;
-  w.grad = g.grad;
-  return w;
-}
 
 }  // namespace
 
@@ -73,8 +63,8 @@ ToteWorld tote_world(int count, double diameter, bool baffle, double rpm, double
   m.dt = laws::time_step_limits(0.5 * diameter, glass.density, glass.youngs_modulus, glass.poisson_ratio, 2.0).recommended;
   // Margins as the blender set-up uses (app/blender_setup.cpp): 5 cells
   // round the vessel; round the baffle, farther than any contact reaches.
-  m.walls = {grid_wall(grid_of(false, spacing, 5 * spacing), "vessel", true)};
-  if (baffle) m.walls.push_back(grid_wall(grid_of(true, spacing, 2.0 * diameter + 3 * spacing), "baffle", false));
+  m.walls = {app::rotating_grid_wall(grid_of(false, spacing, 5 * spacing), "vessel", 0, true)};
+  if (baffle) m.walls.push_back(app::rotating_grid_wall(grid_of(true, spacing, 2.0 * diameter + 3 * spacing), "baffle", 0, false));
 
   const double pi = std::acos(-1.0), offset = 30.0 * pi / 180.0;
   m.rotation.enabled = false;

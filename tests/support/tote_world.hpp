@@ -1,5 +1,5 @@
 // tests/support/tote_world: a small blender Model built from the geometry
-// library directly (no case file, no app/ set-up): the default 14-L tote of
+// library directly (no case file; only app's rotating_grid_wall): the default 14-L tote of
 // SPEC.md section 2 voxelised into a rotating grid wall, optionally the
 // default five-bladed baffle as a second one, and beads on a jittered lattice
 // from the outlet up. Also the exact distances of the same solids, for
