@@ -68,47 +68,57 @@ KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const 
   return true;
 }
 
+// Deterministic mode: one kernel; each particle sums its own pairs in row
+// order, then its walls.
 template <class Space>
-void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<Space>& list,
-                            const PairTable<Space>& table, const WallSet<Space>& walls, WallContacts<Space>& wall_contacts,
-                            const BodyMotion& body, Vec3 gravity, double dt, Accumulation mode) {
+void contact_forces_deterministic(const ParticleState<Space>& p, const NeighbourList<Space>& list,
+                                  const PairTable<Space>& table, const WallContactSum<Space>& walls_of, bool has_walls,
+                                  Vec3 gravity, double dt) {
   const auto off = list.offsets;
   const auto part = list.partners;
   const auto hist = list.history;
   const auto params = table.params;
   const int nm = table.materials;
-  const bool has_walls = walls.count > 0;
-  const WallContactSum<Space> walls_of(p, walls, wall_contacts, body, dt);
-  if (mode == Accumulation::deterministic) {
-    Kokkos::parallel_for(
-        "tumble::Contacts::forces", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
-          const PartnerRecord self = load_partner(p, i);
-          Vec3 f = (1.0 / self.inv_mass) * gravity;
-          Vec3 t{0.0, 0.0, 0.0};
-          double roll = 0.0;
-          for (int e = off(i); e < off(i + 1); ++e) {
-            PartnerRecord other;
-            laws::ContactGeometry g;
-            laws::ContactResponse r;
-            if (!evaluate_entry(p, self, part(e), hist, params, nm, e, dt, other, g, r)) continue;
-            f += r.force;
-            t += r.torque;
-            roll += r.rolling;
-          }
-          // Walls after pairs, summed apart and then added: the order of
-          // the separate pair and wall kernels this replaces.
-          if (has_walls) {
-            const WallSum s = walls_of(i);
-            f = f + s.force;
-            t = t + s.torque;
-            roll += s.rolling;
-          }
-          store3(p.load, i, f);
-          p.load(i, 3) = roll;
-          store3(p.torque, i, t);
-        });
-    return;
-  }
+  Kokkos::parallel_for(
+      "tumble::Contacts::forces", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
+        const PartnerRecord self = load_partner(p, i);
+        Vec3 f = (1.0 / self.inv_mass) * gravity;
+        Vec3 t{0.0, 0.0, 0.0};
+        double roll = 0.0;
+        for (int e = off(i); e < off(i + 1); ++e) {
+          PartnerRecord other;
+          laws::ContactGeometry g;
+          laws::ContactResponse r;
+          if (!evaluate_entry(p, self, part(e), hist, params, nm, e, dt, other, g, r)) continue;
+          f += r.force;
+          t += r.torque;
+          roll += r.rolling;
+        }
+        // Walls after pairs, summed apart and then added: the order of
+        // the separate pair and wall kernels this replaces.
+        if (has_walls) {
+          const WallSum s = walls_of(i);
+          f = f + s.force;
+          t = t + s.torque;
+          roll += s.rolling;
+        }
+        store3(p.load, i, f);
+        p.load(i, 3) = roll;
+        store3(p.torque, i, t);
+      });
+}
+
+// Atomic mode: gravity and walls first, then every pair once from its owner
+// row (the lower index), scattered to both particles with atomic adds.
+template <class Space>
+void contact_forces_atomic(const ParticleState<Space>& p, const NeighbourList<Space>& list,
+                           const PairTable<Space>& table, const WallContactSum<Space>& walls_of, bool has_walls,
+                           Vec3 gravity, double dt) {
+  const auto off = list.offsets;
+  const auto part = list.partners;
+  const auto hist = list.history;
+  const auto params = table.params;
+  const int nm = table.materials;
   Kokkos::parallel_for(
       "tumble::Contacts::forces_init", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
         Vec3 f = (1.0 / p.vel(i, 3)) * gravity;
@@ -163,6 +173,17 @@ void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<S
         Kokkos::atomic_add(&p.torque(i, 2), t.z);
         Kokkos::atomic_add(&p.load(i, 3), roll);
       });
+}
+
+template <class Space>
+void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<Space>& list,
+                            const PairTable<Space>& table, const WallSet<Space>& walls, WallContacts<Space>& wall_contacts,
+                            const BodyMotion& body, Vec3 gravity, double dt, Accumulation mode) {
+  const WallContactSum<Space> walls_of(p, walls, wall_contacts, body, dt);
+  if (mode == Accumulation::deterministic)
+    contact_forces_deterministic(p, list, table, walls_of, walls.count > 0, gravity, dt);
+  else
+    contact_forces_atomic(p, list, table, walls_of, walls.count > 0, gravity, dt);
 }
 
 }  // namespace tumble

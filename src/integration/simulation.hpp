@@ -89,6 +89,8 @@ class Simulation {
   double cell_size_ = 0.0;
 
   BodyMotion motion_at(double t) const;
+  double upload_particles();
+  void upload_walls();
   void rebuild(bool reorder);
   void compute_forces();
   // Runs `phase` and, when timing, fences and adds its seconds to `slot`.

@@ -5,6 +5,7 @@
 #include <climits>
 #include <cmath>
 #include <sstream>
+#include <stdexcept>
 
 #include "core/error.hpp"
 #include "integration/simulation.hpp"
@@ -46,62 +47,54 @@ Kokkos::View<laws::PairParams*, Space> pair_table(const char* label, const std::
 
 }  // namespace detail
 
+// The particles of the model into the device records; returns the largest radius.
 template <class Space>
-Simulation<Space>::Simulation(const Model& model) : model_(model) {
-  const int n = static_cast<int>(model.particles.size());
-  if (model.dt <= 0.0) throw InputError("simulation: time step must be > 0");
+double Simulation<Space>::upload_particles() {
+  const int n = static_cast<int>(model_.particles.size());
   p_.allocate(n);
-  {
-    auto pos = Kokkos::create_mirror_view(p_.pos);
-    auto vel = Kokkos::create_mirror_view(p_.vel);
-    auto spin = Kokkos::create_mirror_view(p_.spin);
-    auto ii = Kokkos::create_mirror_view(p_.inv_inertia);
-    auto sp = Kokkos::create_mirror_view(p_.species);
-    auto id = Kokkos::create_mirror_view(p_.id);
-    double r_max = 0.0;
-    for (int i = 0; i < n; ++i) {
-      const ParticleSpec& s = model.particles[i];
-      if (s.material < 0 || s.material >= static_cast<int>(model.particle_materials.size()))
-        throw InputError("particle " + std::to_string(i) + ": unknown material index");
-      const double mass = model.particle_materials[s.material].density * 4.0 / 3.0 * M_PI * s.radius * s.radius * s.radius;
-      const double row_pos[4] = {s.x.x, s.x.y, s.x.z, s.radius};
-      const double row_vel[4] = {s.v.x, s.v.y, s.v.z, 1.0 / mass};
-      const double row_spin[4] = {s.w.x, s.w.y, s.w.z, static_cast<double>(s.material)};
-      for (int k = 0; k < 4; ++k) {
-        pos(i, k) = row_pos[k];
-        vel(i, k) = row_vel[k];
-        spin(i, k) = row_spin[k];
-      }
-      ii(i) = 1.0 / (0.4 * mass * s.radius * s.radius);  // solid sphere, I = 2/5 m R^2
-      sp(i) = s.species;
-      id(i) = i;
-      r_max = std::max(r_max, s.radius);
+  auto pos = Kokkos::create_mirror_view(p_.pos);
+  auto vel = Kokkos::create_mirror_view(p_.vel);
+  auto spin = Kokkos::create_mirror_view(p_.spin);
+  auto ii = Kokkos::create_mirror_view(p_.inv_inertia);
+  auto sp = Kokkos::create_mirror_view(p_.species);
+  auto id = Kokkos::create_mirror_view(p_.id);
+  double r_max = 0.0;
+  for (int i = 0; i < n; ++i) {
+    const ParticleSpec& s = model_.particles[i];
+    if (s.material < 0 || s.material >= static_cast<int>(model_.particle_materials.size()))
+      throw InputError("particle " + std::to_string(i) + ": unknown material index");
+    const double mass = model_.particle_materials[s.material].density * 4.0 / 3.0 * M_PI * s.radius * s.radius * s.radius;
+    const double row_pos[4] = {s.x.x, s.x.y, s.x.z, s.radius};
+    const double row_vel[4] = {s.v.x, s.v.y, s.v.z, 1.0 / mass};
+    const double row_spin[4] = {s.w.x, s.w.y, s.w.z, static_cast<double>(s.material)};
+    for (int k = 0; k < 4; ++k) {
+      pos(i, k) = row_pos[k];
+      vel(i, k) = row_vel[k];
+      spin(i, k) = row_spin[k];
     }
-    Kokkos::deep_copy(p_.pos, pos);
-    Kokkos::deep_copy(p_.vel, vel);
-    Kokkos::deep_copy(p_.spin, spin);
-    Kokkos::deep_copy(p_.inv_inertia, ii);
-    Kokkos::deep_copy(p_.species, sp);
-    Kokkos::deep_copy(p_.id, id);
-    list_.skin = model.skin > 0.0 ? model.skin : 0.4 * r_max;  // 0.2 diameters: measured best of 0.1, 0.2, 0.3 d
-    cell_size_ = std::max(2.0 * r_max + list_.skin, 1e-12);
+    ii(i) = 1.0 / (0.4 * mass * s.radius * s.radius);  // solid sphere, I = 2/5 m R^2
+    sp(i) = s.species;
+    id(i) = i;
+    r_max = std::max(r_max, s.radius);
   }
+  Kokkos::deep_copy(p_.pos, pos);
+  Kokkos::deep_copy(p_.vel, vel);
+  Kokkos::deep_copy(p_.spin, spin);
+  Kokkos::deep_copy(p_.inv_inertia, ii);
+  Kokkos::deep_copy(p_.species, sp);
+  Kokkos::deep_copy(p_.id, id);
+  return r_max;
+}
 
-  // Material pair tables.
-  const int nm = static_cast<int>(model.particle_materials.size());
-  const int nwm = static_cast<int>(model.wall_materials.size());
-  pairs_.materials = nm;
-  pairs_.params = detail::pair_table<Space>("tumble::Contacts::pair_table", model.particle_materials,
-                                            model.particle_materials, model.particle_particle);
-  wall_contacts_.wall_materials = nwm;
-  wall_contacts_.params = detail::pair_table<Space>("tumble::Walls::pair_table", model.particle_materials,
-                                                    model.wall_materials, model.particle_wall);
-
-  // Walls: grids concatenated into one array each for values and gradients.
-  walls_.count = static_cast<int>(model.walls.size());
+// The walls of the model: specs, the grids concatenated into one array each
+// for values and gradients (float), and their lower-bound blocks.
+template <class Space>
+void Simulation<Space>::upload_walls() {
+  const int nwm = static_cast<int>(model_.wall_materials.size());
+  walls_.count = static_cast<int>(model_.walls.size());
   walls_.specs = Kokkos::View<WallSpec*, Space>("tumble::Walls::specs", std::max(1, walls_.count));
   std::size_t nodes = 0;
-  for (const auto& w : model.walls) nodes += w.phi.size();
+  for (const auto& w : model_.walls) nodes += w.phi.size();
   walls_.phi = Kokkos::View<float*, Space>("tumble::Walls::phi", std::max<std::size_t>(1, nodes));
   walls_.grad = Kokkos::View<float*, Space>("tumble::Walls::grad", std::max<std::size_t>(1, 3 * nodes));
   std::vector<float> bounds;
@@ -111,10 +104,10 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
     auto grad = Kokkos::create_mirror_view(walls_.grad);
     std::size_t at = 0;
     for (int k = 0; k < walls_.count; ++k) {
-      WallSpec s = model.walls[k].spec;
-      if (s.material < 0 || s.material >= nwm) throw InputError("wall '" + model.walls[k].name + "': unknown material");
+      WallSpec s = model_.walls[k].spec;
+      if (s.material < 0 || s.material >= nwm) throw InputError("wall '" + model_.walls[k].name + "': unknown material");
       if (s.kind == WallKind::grid) {
-        const auto& w = model.walls[k];
+        const auto& w = model_.walls[k];
         if (w.grad.size() != 3 * w.phi.size()) throw InputError("wall '" + w.name + "': grid gradient size mismatch");
         s.phi_offset = static_cast<long>(at);
         s.grad_offset = static_cast<long>(3 * at);
@@ -137,6 +130,27 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
     std::copy(bounds.begin(), bounds.end(), h.data());
     Kokkos::deep_copy(walls_.block_bound, h);
   }
+}
+
+template <class Space>
+Simulation<Space>::Simulation(const Model& model) : model_(model) {
+  const int n = static_cast<int>(model.particles.size());
+  if (model.dt <= 0.0) throw InputError("simulation: time step must be > 0");
+  const double r_max = upload_particles();
+  list_.skin = model.skin > 0.0 ? model.skin : 0.4 * r_max;  // 0.2 diameters: measured best of 0.1, 0.2, 0.3 d
+  cell_size_ = std::max(2.0 * r_max + list_.skin, 1e-12);
+
+  // Material pair tables.
+  const int nm = static_cast<int>(model.particle_materials.size());
+  const int nwm = static_cast<int>(model.wall_materials.size());
+  pairs_.materials = nm;
+  pairs_.params = detail::pair_table<Space>("tumble::Contacts::pair_table", model.particle_materials,
+                                            model.particle_materials, model.particle_particle);
+  wall_contacts_.wall_materials = nwm;
+  wall_contacts_.params = detail::pair_table<Space>("tumble::Walls::pair_table", model.particle_materials,
+                                                    model.wall_materials, model.particle_wall);
+
+  upload_walls();
   wall_contacts_.history =
       Kokkos::View<double* [3], Kokkos::LayoutRight, Space>("tumble::Walls::history",
                                                             std::max<std::size_t>(1, std::size_t(n) * walls_.count));
@@ -296,9 +310,7 @@ SimulationCheckpoint Simulation<Space>::checkpoint() const {
   c.n = p_.n;
   download_fields(p_, c.arrays);
   list_.save(c.arrays);
-  NamedTable<double>& walls = c.arrays.reals["wall_history"];
-  walls.cols = 3;
-  walls.values = detail::to_host_vector<double>(wall_contacts_.history, 3 * std::size_t(p_.n) * walls_.count);
+  wall_contacts_.save(c.arrays, p_.n, walls_.count);
   c.time = time_;
   c.step = counters_.steps;
   c.list_builds = list_.builds;
@@ -326,10 +338,10 @@ void Simulation<Space>::restore(const SimulationCheckpoint& c) {
     const int materials = static_cast<int>(model_.particle_materials.size());
     for (const std::int32_t m : c.arrays.int32("material", rows, 1).values)
       if (m < 0 || m >= materials) throw std::runtime_error("material " + std::to_string(m) + " is not one of the case's");
-    const auto& walls = c.arrays.real("wall_history", rows * walls_.count, 3).values;
+    c.arrays.real("wall_history", rows * walls_.count, 3);  // checked before anything is written
     upload_fields(p_, c.arrays);
     list_.restore(c.arrays, n, c.list_builds);
-    if (!walls.empty()) detail::from_host_vector(wall_contacts_.history, walls);
+    wall_contacts_.restore(c.arrays, n, walls_.count);
   } catch (const std::runtime_error& e) {
     throw InputError(std::string("checkpoint: ") + e.what());
   }
@@ -352,6 +364,9 @@ void Simulation<Space>::scale_velocities(double factor) {
 
 template <class Space>
 void Simulation<Space>::set_species_by_id(const std::vector<int>& species_of_id) {
+  if (species_of_id.size() != static_cast<std::size_t>(p_.n))
+    throw std::invalid_argument("set_species_by_id: " + std::to_string(species_of_id.size()) + " species for " +
+                                std::to_string(p_.n) + " particles");
   Kokkos::View<int*, Space> by_id("tumble::Simulation::species_of_id", p_.n);
   detail::from_host_vector(by_id, species_of_id);
   const auto id = p_.id;

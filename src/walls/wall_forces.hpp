@@ -19,11 +19,13 @@
 // no overlap either, so results are bitwise those without it.
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <climits>
 #include <cmath>
 
 #include "laws/hertz_mindlin.hpp"
 #include "particles/particle_state.hpp"
+#include "particles/state_arrays.hpp"
 #include "walls/walls.hpp"
 
 namespace tumble {
@@ -37,6 +39,23 @@ struct WallContacts {
   static constexpr long long no_escape = LLONG_MAX;
 
   void reset_escape() { Kokkos::deep_copy(escape, no_escape); }
+
+  // The history as the named host array "wall_history" ([n * walls][3]) of
+  // checkpoints, and back; restore throws std::runtime_error on a size that
+  // does not match the case.
+  void save(StateArrays& out, int n, int walls) const {
+    const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), history);
+    NamedTable<double>& t = out.reals["wall_history"];
+    t.cols = 3;
+    t.values.assign(h.data(), h.data() + 3 * std::size_t(n) * walls);
+  }
+  void restore(const StateArrays& in, int n, int walls) {
+    const auto& values = in.real("wall_history", std::size_t(n) * walls, 3).values;
+    if (values.empty()) return;
+    auto h = Kokkos::create_mirror_view(history);
+    std::copy(values.begin(), values.end(), h.data());
+    Kokkos::deep_copy(history, h);
+  }
 };
 
 struct WallSum {
