@@ -1,6 +1,15 @@
-target_sources(tumble_tests PRIVATE rotating_blender_test.cpp grid_wall_test.cpp symmetry_test.cpp)
-# Containment judged with the exact solids; its helper builds the tote from
-# the geometry library (host only: Eigen).
-set(blender_support_sources ../support/tote_world.cpp)
-target_sources(tumble_tests PRIVATE exact_containment_test.cpp ${blender_support_sources})
-tumble_host_only(${blender_support_sources})
+# Device tests: nvcc compiles them in a CUDA build, so they include only
+# plain headers, Kokkos and integration/simulation.hpp. The tote they use
+# comes from host-only helpers in tests/support (grid_wall_test samples its
+# grid; exact_containment_test judges containment with the exact solids).
+target_sources(tumble_tests PRIVATE grid_wall_test.cpp exact_containment_test.cpp)
+# Host-only (toml++, Eigen): the blender tests that start from a case file,
+# run on every enabled backend through make_engine, and the support files
+# that build the tote from the geometry library.
+set(blender_host_sources
+  rotating_blender_test.cpp
+  symmetry_test.cpp
+  ../support/tote_world.cpp
+  ../support/tote_grid.cpp)
+target_sources(tumble_tests PRIVATE ${blender_host_sources})
+tumble_host_only(${blender_host_sources})

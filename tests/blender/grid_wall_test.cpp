@@ -9,38 +9,20 @@
 
 #include <random>
 
-#include "geometry/sdf_grid.hpp"
-#include "geometry/tote_blender.hpp"
+#include "geometry/grid_sampling.hpp"
 #include "integration/simulation.hpp"
 #include "support/scenarios.hpp"
+#include "support/tote_grid.hpp"
 #include "tumble/backend_list.hpp"
 
 using namespace tumble;
 
 namespace {
 
-// A 2 mm grid of the default tote walls (positive inside the vessel).
-const geometry::SdfGrid& tote_grid() {
-  static const geometry::SdfGrid g = [] {
-    const geometry::ToteParams p;
-    return geometry::voxelise(*geometry::make_tote_walls(p), geometry::tote_bounds(p), 0.002, 0.01);
-  }();
-  return g;
-}
-
-WallInput grid_wall(const geometry::SdfGrid& g) {
-  WallInput w;
-  w.name = "tote";
-  w.spec.kind = WallKind::grid;
-  w.spec.grid = g.shape;
-  w.spec.containment = true;
-  w.phi = g.phi;
-  w.grad = g.grad;
-  return w;
-}
-
+// The grid comes voxelised from tests/support/tote_grid (host only: Eigen),
+// as the grid wall's node values and gradients.
 template <class Space>
-std::vector<geometry::GridSample> sample_on_device(const geometry::SdfGrid& g, const std::vector<Vec3>& points) {
+std::vector<geometry::GridSample> sample_on_device(const WallInput& g, const std::vector<Vec3>& points) {
   const int n = static_cast<int>(points.size());
   Kokkos::View<double*, Space> phi("phi", g.phi.size()), grad("grad", g.grad.size());
   Kokkos::View<Vec3*, Space> p("points", n);
@@ -54,7 +36,7 @@ std::vector<geometry::GridSample> sample_on_device(const geometry::SdfGrid& g, c
   Kokkos::deep_copy(phi, hphi);
   Kokkos::deep_copy(grad, hgrad);
   Kokkos::deep_copy(p, hp);
-  const geometry::GridShape shape = g.shape;
+  const geometry::GridShape shape = g.spec.grid;
   Kokkos::parallel_for(
       "tumble::test::sample_grid", Kokkos::RangePolicy<Space>(0, n),
       KOKKOS_LAMBDA(int i) { out(i) = geometry::sample_grid(shape, phi.data(), grad.data(), p(i)); });
@@ -66,8 +48,8 @@ std::vector<geometry::GridSample> sample_on_device(const geometry::SdfGrid& g, c
 
 TEMPLATE_LIST_TEST_CASE("grid sampled on the device matches the host and the exact flat walls", "[blender]",
                         tumble::EnabledBackends) {
-  const auto& g = tote_grid();
-  const geometry::ToteParams p;
+  const WallInput& g = test::tote_grid_wall();
+  const test::ToteSize p = test::default_tote_size();
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> across(-0.08, 0.08), depth(0.0, 0.004);
   // Points within 4 mm of the lid and of the side walls of the bin, away from
@@ -82,8 +64,9 @@ TEMPLATE_LIST_TEST_CASE("grid sampled on the device matches the host and the exa
     exact.push_back(d);
   }
   const auto device = sample_on_device<TestType>(g, points);
+  const auto host_samples = test::sample_tote_grid_on_host(points);
   for (std::size_t i = 0; i < points.size(); ++i) {
-    const auto host = geometry::sample(g, Eigen::Vector3d(points[i].x, points[i].y, points[i].z));
+    const auto& host = host_samples[i];
     CHECK(device[i].inside);
     CHECK(device[i].phi == Approx(host.phi).margin(1e-14));
     CHECK(device[i].phi == Approx(exact[i]).margin(1e-12));
@@ -94,7 +77,7 @@ TEMPLATE_LIST_TEST_CASE("grid sampled on the device matches the host and the exa
 
 TEMPLATE_LIST_TEST_CASE("a particle on the flat grid outlet feels the force of an exact plane", "[blender]",
                         tumble::EnabledBackends) {
-  const geometry::ToteParams tote;
+  const test::ToteSize tote = test::default_tote_size();
   const double floor = -tote.hopper_height, r = 0.002;
   const laws::Material glass = test::soft_glass();
   for (double overlap : {2e-6, 2e-5, 1e-4}) {
@@ -109,7 +92,7 @@ TEMPLATE_LIST_TEST_CASE("a particle on the flat grid outlet feels the force of a
         m.dt = 1e-5;
         m.skin = 0.4 * r;
         m.particles = {test::sphere({x, 0.3 * x, floor + r - overlap}, {0.01, 0.003, -0.02}, r, {1.0, -2.0, 0.5})};
-        if (on_grid) m.walls = {grid_wall(tote_grid())};
+        if (on_grid) m.walls = {test::tote_grid_wall()};
         else m.walls = {test::plane({0, 0, floor}, {0, 0, 1})};
         return m;
       };

@@ -5,22 +5,29 @@
 // 2 % of the bin width (the lattice fill and its jitter are only nearly
 // symmetric, and the flow is chaotic), over two revolutions; whereas the bed
 // does move: its centre of mass in the perpendicular directions travels by
-// more than that.
+// more than that. Host-only (toml++, Eigen): it runs every enabled backend
+// through make_engine.
 #include "tumble/source_paths.hpp"
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <fstream>
+#include <memory>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "app/blender_setup.hpp"
 #include "config/case_file.hpp"
-#include "integration/simulation.hpp"
-#include "tumble/backend_list.hpp"
+#include "integration/device_info.hpp"
+#include "integration/engine.hpp"
 
 using namespace tumble;
 
-TEMPLATE_LIST_TEST_CASE("without offset and baffle the bed stays symmetric about the mid plane", "[blender]",
-                        tumble::EnabledBackends) {
+TEST_CASE("without offset and baffle the bed stays symmetric about the mid plane", "[blender]") {
+  const std::string backend = GENERATE(from_range(tumble::enabled_backends()));
+  INFO("backend " << backend);
   std::ifstream in(std::string(TUMBLE_SOURCE_DIR) + "/cases/tote_small.toml");
   std::stringstream s;
   s << in.rdbuf();
@@ -31,20 +38,20 @@ TEMPLATE_LIST_TEST_CASE("without offset and baffle the bed stays symmetric about
   c.blender->grid_cache = std::string(TUMBLE_TEST_TMP) + "/grid-cache";
   std::vector<std::string> log;
   app::BlenderWorld world = app::make_blender_world(c, log);
-  Simulation<TestType> sim(world.model);
-  sim.run_steps(static_cast<long>(0.3 / sim.dt()));
+  const std::unique_ptr<Engine> sim = make_engine(backend, world.model);
+  sim->run_steps(static_cast<long>(0.3 / sim->dt()));
   RotationSchedule r = world.model.rotation;
   r.enabled = true;
-  r.start_time = sim.time();
-  sim.set_rotation(r);
+  r.start_time = sim->time();
+  sim->set_rotation(r);
   const double width = c.blender->tote.bin_width;
   double worst = 0, travel = 0;
   double y0 = 0, z0 = 0;
   bool first = true;
-  while (r.angle_at(sim.time()) < 4 * M_PI) {
-    sim.run_steps(static_cast<long>(world.revolution_time / 32 / sim.dt()) + 1);
-    const HostParticles h = sim.download();
-    const auto body = app::to_body_frame(h.x, sim.body_motion().rotation, world.model.rotation.centre);
+  while (r.angle_at(sim->time()) < 4 * M_PI) {
+    sim->run_steps(static_cast<long>(world.revolution_time / 32 / sim->dt()) + 1);
+    const HostParticles h = sim->download();
+    const auto body = app::to_body_frame(h.x, sim->body_motion().rotation, world.model.rotation.centre);
     double cx = 0, cy = 0, cz = 0;
     for (const auto& p : body) {
       cx += p[0];
