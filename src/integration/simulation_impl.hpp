@@ -224,12 +224,13 @@ void Simulation<Space>::compute_forces() {
 template <class Space>
 void Simulation<Space>::run_steps(long count) {
   const double dt = model_.dt;
-  const DisplacementCheck<Space> check{list_.x_at_build, list_.stale, list_.skin * list_.skin};
+  const double skin2 = list_.skin * list_.skin;
   for (long done = 0; done < count;) {
     long stretch = count - done;
     if (model_.check_every > 0) stretch = std::min<long>(stretch, model_.check_every - counters_.steps % model_.check_every);
     for (long s = 0; s < stretch; ++s) {
-      const DisplacementCheck<Space> now{list_.x_at_build, list_.stale, check.skin2};
+      // Rebuilt each step: a rebuild or re-ordering replaces the list's views.
+      const DisplacementCheck<Space> now{list_.x_at_build, list_.stale, skin2};
       timed(&PhaseTimes::integration, [&] { advance(p_, s == 0 ? 1 : 2, 0.5 * dt, dt, now); });
       time_ += dt;
       bool stale = false;
