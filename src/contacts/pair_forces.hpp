@@ -68,17 +68,27 @@ KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const 
   return true;
 }
 
+// What both contact kernels read of the list and the pair table, copied
+// out once (CUDA lambdas capture Views by value, never members of `this`).
+template <class Space>
+struct PairEntries {
+  Kokkos::View<int*, Space> off, part;
+  typename NeighbourList<Space>::Vectors hist;
+  Kokkos::View<laws::PairParams*, Space> params;
+  int nm;
+};
+
 // Deterministic mode: one kernel; each particle sums its own pairs in row
 // order, then its walls.
 template <class Space>
-void contact_forces_deterministic(const ParticleState<Space>& p, const NeighbourList<Space>& list,
-                                  const PairTable<Space>& table, const WallContactSum<Space>& walls_of, bool has_walls,
-                                  Vec3 gravity, double dt) {
-  const auto off = list.offsets;
-  const auto part = list.partners;
-  const auto hist = list.history;
-  const auto params = table.params;
-  const int nm = table.materials;
+void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntries<Space>& entries,
+                                  const WallContactSum<Space>& walls_of, Vec3 gravity, double dt) {
+  const auto off = entries.off;
+  const auto part = entries.part;
+  const auto hist = entries.hist;
+  const auto params = entries.params;
+  const int nm = entries.nm;
+  const bool has_walls = walls_of.nw > 0;
   Kokkos::parallel_for(
       "tumble::Contacts::forces", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
         const PartnerRecord self = load_partner(p, i);
@@ -111,14 +121,14 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const Neighbour
 // Atomic mode: gravity and walls first, then every pair once from its owner
 // row (the lower index), scattered to both particles with atomic adds.
 template <class Space>
-void contact_forces_atomic(const ParticleState<Space>& p, const NeighbourList<Space>& list,
-                           const PairTable<Space>& table, const WallContactSum<Space>& walls_of, bool has_walls,
-                           Vec3 gravity, double dt) {
-  const auto off = list.offsets;
-  const auto part = list.partners;
-  const auto hist = list.history;
-  const auto params = table.params;
-  const int nm = table.materials;
+void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Space>& entries,
+                           const WallContactSum<Space>& walls_of, Vec3 gravity, double dt) {
+  const auto off = entries.off;
+  const auto part = entries.part;
+  const auto hist = entries.hist;
+  const auto params = entries.params;
+  const int nm = entries.nm;
+  const bool has_walls = walls_of.nw > 0;
   Kokkos::parallel_for(
       "tumble::Contacts::forces_init", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
         Vec3 f = (1.0 / p.vel(i, 3)) * gravity;
@@ -180,10 +190,11 @@ void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<S
                             const PairTable<Space>& table, const WallSet<Space>& walls, WallContacts<Space>& wall_contacts,
                             const BodyMotion& body, Vec3 gravity, double dt, Accumulation mode) {
   const WallContactSum<Space> walls_of(p, walls, wall_contacts, body, dt);
+  const PairEntries<Space> entries{list.offsets, list.partners, list.history, table.params, table.materials};
   if (mode == Accumulation::deterministic)
-    contact_forces_deterministic(p, list, table, walls_of, walls.count > 0, gravity, dt);
+    contact_forces_deterministic(p, entries, walls_of, gravity, dt);
   else
-    contact_forces_atomic(p, list, table, walls_of, walls.count > 0, gravity, dt);
+    contact_forces_atomic(p, entries, walls_of, gravity, dt);
 }
 
 }  // namespace tumble
