@@ -6,6 +6,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "core/error.hpp"
 #include "integration/simulation.hpp"
@@ -289,19 +290,24 @@ HostParticles Simulation<Space>::download() const {
   StateArrays a;
   download_fields(p_, a);
   const auto rows = static_cast<std::size_t>(p_.n);
+  // Each field's host vector is moved, not copied, into HostParticles.
+  auto take = [&](auto& tables, const char* name, int cols) {
+    StateArrays::get(tables, name, rows, cols);
+    return std::move(tables.at(name).values);
+  };
   HostParticles h;
   h.n = p_.n;
-  h.x = a.real("x", rows, 3).values;
-  h.v = a.real("v", rows, 3).values;
-  h.w = a.real("w", rows, 3).values;
-  h.force = a.real("force", rows, 3).values;
-  h.torque = a.real("torque", rows, 3).values;
-  h.radius = a.real("radius", rows, 1).values;
-  const auto& material = a.int32("material", rows, 1).values;
-  const auto& species = a.int32("species", rows, 1).values;
+  h.x = take(a.reals, "x", 3);
+  h.v = take(a.reals, "v", 3);
+  h.w = take(a.reals, "w", 3);
+  h.force = take(a.reals, "force", 3);
+  h.torque = take(a.reals, "torque", 3);
+  h.radius = take(a.reals, "radius", 1);
+  const auto material = take(a.int32s, "material", 1);
+  const auto species = take(a.int32s, "species", 1);
   h.material.assign(material.begin(), material.end());
   h.species.assign(species.begin(), species.end());
-  h.id = a.int64("id", rows, 1).values;
+  h.id = take(a.int64s, "id", 1);
   return h;
 }
 
