@@ -82,13 +82,14 @@ class NeighbourList {
   long builds = 0;
 
   // The list stays valid while every particle moved less than half the skin
-  // since the build. The integrator sets `stale` (integration/velocity_verlet:
-  // advance); reading it is the one wait for the device in a step.
-  bool needs_rebuild(int n) const {
-    if (builds == 0 || static_cast<int>(x_at_build.extent(0)) != n) return true;
-    int flag = 0;
-    Kokkos::deep_copy(flag, stale);
-    return flag != 0;
+  // since the build. The integrator marks `stale` (integration/velocity_verlet:
+  // advance) with the batch position of the step that broke this; reading
+  // it is the one wait for the device per batch of steps.
+  bool built_for(int n) const { return builds > 0 && static_cast<int>(x_at_build.extent(0)) == n && stale.data(); }
+  int stale_position() const {
+    int mark = 0;
+    Kokkos::deep_copy(mark, stale);
+    return mark;
   }
 
   // Step 1 of a rebuild, before any re-ordering: remember the list by ids.

@@ -72,6 +72,7 @@ KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const 
 // out once (CUDA lambdas capture Views by value, never members of `this`).
 template <class Space>
 struct PairEntries {
+  Kokkos::View<int, Space> stale;  // nonzero: the list is stale, the kernels do nothing (integration/velocity_verlet)
   Kokkos::View<int*, Space> off, part;
   typename NeighbourList<Space>::Vectors hist;
   Kokkos::View<laws::PairParams*, Space> params;
@@ -88,9 +89,11 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
   const auto hist = entries.hist;
   const auto params = entries.params;
   const int nm = entries.nm;
+  const auto stale = entries.stale;
   const bool has_walls = walls_of.nw > 0;
   Kokkos::parallel_for(
       "tumble::Contacts::forces", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
+        if (stale() != 0) return;
         const PartnerRecord self = load_partner(p, i);
         Vec3 f = (1.0 / self.inv_mass) * gravity;
         Vec3 t{0.0, 0.0, 0.0};
@@ -128,9 +131,11 @@ void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Spac
   const auto hist = entries.hist;
   const auto params = entries.params;
   const int nm = entries.nm;
+  const auto stale = entries.stale;
   const bool has_walls = walls_of.nw > 0;
   Kokkos::parallel_for(
       "tumble::Contacts::forces_init", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
+        if (stale() != 0) return;
         Vec3 f = (1.0 / p.vel(i, 3)) * gravity;
         Vec3 t{0.0, 0.0, 0.0};
         double roll = 0.0;
@@ -146,6 +151,7 @@ void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Spac
       });
   Kokkos::parallel_for(
       "tumble::Contacts::forces_atomic", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
+        if (stale() != 0) return;
         const PartnerRecord self = load_partner(p, i);
         Vec3 f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
         double roll = 0.0;
@@ -190,7 +196,7 @@ void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<S
                             const PairTable<Space>& table, const WallSet<Space>& walls, WallContacts<Space>& wall_contacts,
                             const BodyMotion& body, Vec3 gravity, double dt, Accumulation mode) {
   const WallContactSum<Space> walls_of(p, walls, wall_contacts, body, dt);
-  const PairEntries<Space> entries{list.offsets, list.partners, list.history, table.params, table.materials};
+  const PairEntries<Space> entries{list.stale, list.offsets, list.partners, list.history, table.params, table.materials};
   if (mode == Accumulation::deterministic)
     contact_forces_deterministic(p, entries, walls_of, gravity, dt);
   else

@@ -4,6 +4,7 @@
 // output, checkpoints) and only sees host copies.
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -31,6 +32,10 @@ class Simulation {
   // the fences remove the overlap of host and device).
   void time_phases(bool on) { timing_ = on; }
   const PhaseTimes& phase_times() const { return phase_times_; }
+  // At most this many steps are launched before the host reads whether the
+  // neighbour list went stale (1: after every step). Any value gives
+  // bitwise the same run; only the speed differs.
+  void set_max_launch_batch(int steps) { max_launch_batch_ = std::max(1, steps); }
   double time() const { return time_; }
   long step_count() const { return counters_.steps; }
   double dt() const { return model_.dt; }
@@ -85,6 +90,9 @@ class Simulation {
   StepCounters counters_;
   PhaseTimes phase_times_;
   bool timing_ = false;
+  int max_launch_batch_ = 16;
+  long steps_since_build_ = 0;  // steps run on the current list
+  long last_list_steps_ = 0;    // steps the previous list lasted
   double time_ = 0.0;
   double cell_size_ = 0.0;
 
@@ -93,6 +101,8 @@ class Simulation {
   void upload_walls();
   void rebuild(bool reorder);
   void compute_forces();
+  void compute_forces_at(double t);
+  int batch_size() const;
   // Runs `phase` and, when timing, fences and adds its seconds to `slot`.
   template <class F>
   void timed(double PhaseTimes::*slot, F&& phase);

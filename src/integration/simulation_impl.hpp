@@ -190,6 +190,8 @@ void Simulation<Space>::rebuild(bool reorder) {
   }
   list_.build(p_, grid_, model_.accumulation);
   ++counters_.list_builds;
+  last_list_steps_ = steps_since_build_;
+  steps_since_build_ = 0;
 }
 
 template <class Space>
@@ -213,13 +215,23 @@ void Simulation<Space>::timed(double PhaseTimes::*slot, F&& phase) {
 
 template <class Space>
 void Simulation<Space>::compute_forces() {
-  compute_contact_forces(p_, list_, pairs_, walls_, wall_contacts_, motion_at(time_), model_.gravity, model_.dt,
+  compute_forces_at(time_);
+}
+
+template <class Space>
+void Simulation<Space>::compute_forces_at(double t) {
+  compute_contact_forces(p_, list_, pairs_, walls_, wall_contacts_, motion_at(t), model_.gravity, model_.dt,
                          model_.accumulation);
 }
 
 // Kick-drift-kick, with the closing half kick of each step fused into the
 // next step's advance (integration/velocity_verlet.hpp): per step one
-// integration kernel, one contact kernel and one read of the rebuild flag.
+// integration kernel and one contact kernel. The steps are launched in
+// batches, and the rebuild flag is read once per batch instead of once per
+// step: a host wait costs about as much as a step of the study's case on a
+// GPU. When a step of the batch finds the list stale, the kernels after it
+// do nothing; the host then rebuilds the list and goes on from that step,
+// so the run is bitwise the one that checks after every step (tested).
 // A stretch of fused steps ends where the state must be whole: at the end
 // of the call and at every health check.
 template <class Space>
@@ -229,19 +241,29 @@ void Simulation<Space>::run_steps(long count) {
   for (long done = 0; done < count;) {
     long stretch = count - done;
     if (model_.check_every > 0) stretch = std::min<long>(stretch, model_.check_every - counters_.steps % model_.check_every);
-    for (long s = 0; s < stretch; ++s) {
-      // Rebuilt each step: a rebuild or re-ordering replaces the list's views.
+    for (long s = 0; s < stretch;) {
+      if (!list_.built_for(p_.n)) timed(&PhaseTimes::list_build, [&] { rebuild(false); });
+      // Rebuilt each batch: a rebuild or re-ordering replaces the list's views.
       const DisplacementCheck<Space> now{list_.x_at_build, list_.stale, skin2};
-      timed(&PhaseTimes::integration, [&] { advance(p_, s == 0 ? 1 : 2, 0.5 * dt, dt, now); });
-      time_ += dt;
-      bool stale = false;
-      timed(&PhaseTimes::host_wait, [&] { stale = list_.needs_rebuild(p_.n); });
-      if (stale) {
+      const int batch = static_cast<int>(std::min<long>(stretch - s, timing_ ? 1 : batch_size()));
+      double t = time_;
+      for (int k = 1; k <= batch; ++k) {
+        timed(&PhaseTimes::integration, [&] { advance(p_, s + k == 1 ? 1 : 2, 0.5 * dt, dt, now, k); });
+        t += dt;
+        timed(&PhaseTimes::contacts, [&] { compute_forces_at(t); });
+      }
+      int stale = 0;
+      timed(&PhaseTimes::host_wait, [&] { stale = list_.stale_position(); });
+      const int ran = stale == 0 ? batch : stale;  // steps whose drift happened
+      for (int k = 0; k < ran; ++k) time_ += dt;  // the same sums as t above
+      counters_.steps += ran;
+      steps_since_build_ += ran;
+      s += ran;
+      if (stale != 0) {
         const bool reorder = model_.reorder_every > 0 && (list_.builds % model_.reorder_every) == 0;
         timed(&PhaseTimes::list_build, [&] { rebuild(reorder); });
+        timed(&PhaseTimes::contacts, [&] { compute_forces(); });
       }
-      timed(&PhaseTimes::contacts, [&] { compute_forces(); });
-      ++counters_.steps;
     }
     timed(&PhaseTimes::integration, [&] { kick(p_, 0.5 * dt); });
     done += stretch;
@@ -249,6 +271,16 @@ void Simulation<Space>::run_steps(long count) {
     if (model_.check_every > 0 && counters_.steps % model_.check_every == 0)
       timed(&PhaseTimes::health, [&] { check_health(); });
   }
+}
+
+// Steps launched before the rebuild flag is read. A batch that ends in a
+// rebuild launches on average half a batch of kernels that do nothing, so
+// the batch follows the list's lifetime: half the steps the last list
+// lasted, at most max_launch_batch_ (1 checks after every step).
+template <class Space>
+int Simulation<Space>::batch_size() const {
+  const long half_life = std::max<long>(1, last_list_steps_ / 2);
+  return static_cast<int>(std::min<long>(max_launch_batch_, half_life));
 }
 
 template <class Space>

@@ -37,8 +37,13 @@ void kick(const ParticleState<Space>& p, double half_dt) {
       KOKKOS_LAMBDA(int i) { half_kick(p, i, half_dt); });
 }
 
-// The displacement test of the neighbour list: `stale` is set to 1 once a
-// particle has moved more than half the skin since the list was built.
+// The displacement test of the neighbour list. The steps of a run are
+// launched in batches without waiting for the device in between
+// (integration/simulation_impl.hpp, run_steps); `stale` holds 0 while the
+// list is valid and otherwise the batch position (1, 2, ...) of the step
+// whose drift took a particle more than half the skin from where it was at
+// the build. Every later kernel of the batch sees it and does nothing, so
+// the host can rebuild the list and go on from exactly that step.
 template <class Space>
 struct DisplacementCheck {
   Kokkos::View<double* [3], Kokkos::LayoutRight, Space> x_at_build;
@@ -46,15 +51,20 @@ struct DisplacementCheck {
   double skin2;  // skin^2 (m^2); stale when 4 |x - x_at_build|^2 > skin^2
 };
 
-// `half_kicks` (1 or 2) half kicks, then the drift x += dt v, then the
-// displacement test.
+// Step `position` of a batch (1-based): `half_kicks` (1 or 2) half kicks,
+// then the drift x += dt v, then the displacement test. Skipped when an
+// earlier step of the batch found the list stale; threads of this same step
+// that see their peers' mark still finish the step.
 template <class Space>
-void advance(const ParticleState<Space>& p, int half_kicks, double half_dt, double dt, const DisplacementCheck<Space>& check) {
+void advance(const ParticleState<Space>& p, int half_kicks, double half_dt, double dt, const DisplacementCheck<Space>& check,
+             int position) {
   const auto x0 = check.x_at_build;
   const auto stale = check.stale;
   const double skin2 = check.skin2;
   Kokkos::parallel_for(
       "tumble::Integration::advance", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
+        const int mark = stale();
+        if (mark != 0 && mark != position) return;
         for (int k = 0; k < half_kicks; ++k) half_kick(p, i, half_dt);
         const double x = p.pos(i, 0) + dt * p.vel(i, 0);
         const double y = p.pos(i, 1) + dt * p.vel(i, 1);
@@ -64,7 +74,7 @@ void advance(const ParticleState<Space>& p, int half_kicks, double half_dt, doub
         p.pos(i, 2) = z;
         const double dx = x - x0(i, 0), dy = y - x0(i, 1), dz = z - x0(i, 2);
         // The test 4 max|d|^2 > skin^2, made particle by particle.
-        if (4.0 * (dx * dx + dy * dy + dz * dz) > skin2) stale() = 1;
+        if (4.0 * (dx * dx + dy * dy + dz * dz) > skin2) stale() = position;  // every writer writes the same value
       });
 }
 

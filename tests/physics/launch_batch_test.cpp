@@ -1,0 +1,53 @@
+// The steps of a run are launched in batches, with the neighbour-list flag
+// read once per batch (integration/simulation_impl.hpp, run_steps). A step
+// that finds the list stale stops the rest of its batch; the run must be
+// bitwise the one that reads the flag after every step, in both
+// accumulation modes, with rebuilds and re-orderings inside batches and a
+// health-check stretch boundary in the middle.
+#include <catch2/catch.hpp>
+#include <cmath>
+#include <vector>
+
+#include "integration/simulation.hpp"
+#include "support/bed.hpp"
+#include "tumble/backend_list.hpp"
+
+using namespace tumble;
+
+TEMPLATE_LIST_TEST_CASE("batched launches give bitwise the run that checks the list after every step", "[physics]",
+                        tumble::EnabledBackends) {
+  for (auto mode : {Accumulation::deterministic, Accumulation::atomic}) {
+    auto bed = test::poured_box(300, 0.004, 0.03, 11, mode);
+    bed.model.check_every = 37;  // stretches end off the batch grid
+    bed.model.reorder_every = 2;
+    Simulation<TestType> every(bed.model), batched(bed.model);
+    every.set_max_launch_batch(1);
+    batched.set_max_launch_batch(16);
+    for (long chunk : {1L, 5L, 250L, 3L, 400L}) {
+      every.run_steps(chunk);
+      batched.run_steps(chunk);
+    }
+    REQUIRE(every.counters().list_builds > 10);  // rebuilds happened inside batches
+    REQUIRE(every.step_count() == batched.step_count());
+    REQUIRE(every.time() == batched.time());
+    const HostParticles a = every.download(), b = batched.download();
+    REQUIRE(a.n == b.n);
+    if (mode == Accumulation::deterministic) {
+      REQUIRE(every.counters().list_builds == batched.counters().list_builds);
+      CHECK(a.id == b.id);
+      CHECK(a.x == b.x);
+      CHECK(a.v == b.v);
+      CHECK(a.w == b.w);
+      CHECK(a.force == b.force);
+    } else {
+      // Atomic adds land in whatever order the threads reach them; the
+      // trajectories agree to rounding (600 steps of a small bed).
+      std::vector<int> row_of(b.n);
+      for (int i = 0; i < b.n; ++i) row_of[b.id[i]] = i;
+      double worst = 0;
+      for (int i = 0; i < a.n; ++i)
+        for (int k = 0; k < 3; ++k) worst = std::max(worst, std::fabs(a.x[3 * i + k] - b.x[3 * row_of[a.id[i]] + k]));
+      CHECK(worst < 1e-9);
+    }
+  }
+}
