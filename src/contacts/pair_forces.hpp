@@ -10,7 +10,9 @@
 // first, then each pair evaluated once from its owner row and scattered.
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "contacts/neighbour_list.hpp"
 #include "laws/hertz_mindlin.hpp"
@@ -77,10 +79,51 @@ struct PairEntries {
   typename NeighbourList<Space>::Vectors hist;
   Kokkos::View<laws::PairParams*, Space> params;
   int nm;
+  int lanes;  // vector lanes per particle in the deterministic kernel (1: one thread per particle)
 };
 
+// The sum of a particle's pair contacts; a reduction value across vector
+// lanes (Kokkos joins it with += and starts it default-constructed).
+struct PairTotal {
+  Vec3 force{0.0, 0.0, 0.0};
+  Vec3 torque{0.0, 0.0, 0.0};
+  double rolling = 0.0;
+  KOKKOS_INLINE_FUNCTION PairTotal& operator+=(const PairTotal& o) {
+    force += o.force;
+    torque += o.torque;
+    rolling += o.rolling;
+    return *this;
+  }
+  KOKKOS_INLINE_FUNCTION void operator+=(const volatile PairTotal& o) volatile {
+    force.x += o.force.x;
+    force.y += o.force.y;
+    force.z += o.force.z;
+    torque.x += o.torque.x;
+    torque.y += o.torque.y;
+    torque.z += o.torque.z;
+    rolling += o.rolling;
+  }
+};
+
+// Particle i's load from its pair total, gravity and walls, stored. Walls
+// after pairs, summed apart and then added: the order of the separate pair
+// and wall kernels that one kernel replaced.
+template <class Space>
+KOKKOS_INLINE_FUNCTION void store_total(const ParticleState<Space>& p, int i, Vec3 f, Vec3 t, double roll,
+                                        const WallContactSum<Space>& walls_of) {
+  if (walls_of.nw > 0) {
+    const WallSum s = walls_of(i);
+    f = f + s.force;
+    t = t + s.torque;
+    roll += s.rolling;
+  }
+  store3(p.load, i, f);
+  p.load(i, 3) = roll;
+  store3(p.torque, i, t);
+}
+
 // Deterministic mode: one kernel; each particle sums its own pairs in row
-// order, then its walls.
+// order, then its walls. One thread per particle (the CPU backends).
 template <class Space>
 void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntries<Space>& entries,
                                   const WallContactSum<Space>& walls_of, Vec3 gravity, double dt) {
@@ -90,7 +133,6 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
   const auto params = entries.params;
   const int nm = entries.nm;
   const auto stale = entries.stale;
-  const bool has_walls = walls_of.nw > 0;
   Kokkos::parallel_for(
       "tumble::Contacts::forces", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
         if (stale() != 0) return;
@@ -107,17 +149,56 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
           t += r.torque;
           roll += r.rolling;
         }
-        // Walls after pairs, summed apart and then added: the order of
-        // the separate pair and wall kernels this replaces.
-        if (has_walls) {
-          const WallSum s = walls_of(i);
-          f = f + s.force;
-          t = t + s.torque;
-          roll += s.rolling;
-        }
-        store3(p.load, i, f);
-        p.load(i, 3) = roll;
-        store3(p.torque, i, t);
+        store_total(p, i, f, t, roll, walls_of);
+      });
+}
+
+// Deterministic mode on a GPU: a particle's list row is shared by
+// `entries.lanes` vector lanes (entry k to lane k mod lanes), and the lanes'
+// sums are joined by a fixed shuffle tree, so the result is still
+// independent of scheduling. Why: the study's 1.2e5 particles give one
+// thread per particle only about a tenth of the threads an H100 can keep in
+// flight, and each thread walks its 10-20 entries one dependent load after
+// another. The summation order differs from the one-thread kernel's, so
+// CUDA and CPU results differ in the last bits (as they already do through
+// fused multiply-adds).
+template <class Space>
+void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const PairEntries<Space>& entries,
+                                        const WallContactSum<Space>& walls_of, Vec3 gravity, double dt) {
+  const auto off = entries.off;
+  const auto part = entries.part;
+  const auto hist = entries.hist;
+  const auto params = entries.params;
+  const int nm = entries.nm;
+  const auto stale = entries.stale;
+  const int n = p.n;
+  const int lanes = entries.lanes;
+  // 128 threads per GPU block; a CPU team is one thread (its lanes run in order).
+  constexpr bool host = std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value;
+  const int team = host ? 1 : std::max(1, 128 / lanes);
+  using Policy = Kokkos::TeamPolicy<Space>;
+  Kokkos::parallel_for(
+      "tumble::Contacts::forces_lanes", Policy((n + team - 1) / team, team, lanes),
+      KOKKOS_LAMBDA(const typename Policy::member_type& m) {
+        const int i = m.league_rank() * m.team_size() + m.team_rank();
+        if (i >= n || stale() != 0) return;  // all lanes of a particle leave together
+        const PartnerRecord self = load_partner(p, i);
+        PairTotal pairs;
+        Kokkos::parallel_reduce(
+            Kokkos::ThreadVectorRange(m, off(i), off(i + 1)),
+            [&](int e, PairTotal& sum) {
+              PartnerRecord other;
+              laws::ContactGeometry g;
+              laws::ContactResponse r;
+              if (!evaluate_entry(p, self, part(e), hist, params, nm, e, dt, other, g, r)) return;
+              sum.force += r.force;
+              sum.torque += r.torque;
+              sum.rolling += r.rolling;
+            },
+            pairs);
+        Kokkos::single(Kokkos::PerThread(m), [&]() {
+          store_total(p, i, (1.0 / self.inv_mass) * gravity + pairs.force, pairs.torque, pairs.rolling, walls_of);
+        });
       });
 }
 
@@ -194,10 +275,12 @@ void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Spac
 template <class Space>
 void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<Space>& list,
                             const PairTable<Space>& table, const WallSet<Space>& walls, WallContacts<Space>& wall_contacts,
-                            const BodyMotion& body, Vec3 gravity, double dt, Accumulation mode) {
+                            const BodyMotion& body, Vec3 gravity, double dt, Accumulation mode, int lanes) {
   const WallContactSum<Space> walls_of(p, walls, wall_contacts, body, dt);
-  const PairEntries<Space> entries{list.stale, list.offsets, list.partners, list.history, table.params, table.materials};
-  if (mode == Accumulation::deterministic)
+  const PairEntries<Space> entries{list.stale, list.offsets, list.partners, list.history, table.params, table.materials, lanes};
+  if (mode == Accumulation::deterministic && lanes > 1)
+    contact_forces_deterministic_lanes(p, entries, walls_of, gravity, dt);
+  else if (mode == Accumulation::deterministic)
     contact_forces_deterministic(p, entries, walls_of, gravity, dt);
   else
     contact_forces_atomic(p, entries, walls_of, gravity, dt);

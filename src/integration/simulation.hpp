@@ -36,6 +36,11 @@ class Simulation {
   // neighbour list went stale (1: after every step). Any value gives
   // bitwise the same run; only the speed differs.
   void set_max_launch_batch(int steps) { max_launch_batch_ = std::max(1, steps); }
+  // Vector lanes that share a particle's list row in the deterministic
+  // contact kernel (contacts/pair_forces.hpp): 1 on the CPU backends, 4 on
+  // a GPU unless TUMBLE_PAIR_LANES (1, 2, 4, 8, 16 or 32) says otherwise.
+  void set_pair_lanes(int lanes);
+  int pair_lanes() const { return pair_lanes_; }
   double time() const { return time_; }
   long step_count() const { return counters_.steps; }
   double dt() const { return model_.dt; }
@@ -91,6 +96,7 @@ class Simulation {
   PhaseTimes phase_times_;
   bool timing_ = false;
   int max_launch_batch_ = 16;
+  int pair_lanes_ = 1;
   long steps_since_build_ = 0;  // steps run on the current list
   long last_list_steps_ = 0;    // steps the previous list lasted
   double time_ = 0.0;

@@ -3,9 +3,11 @@
 #pragma once
 #include <algorithm>
 #include <climits>
+#include <cstdlib>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <type_traits>
 #include <utility>
 
 #include "core/error.hpp"
@@ -134,9 +136,25 @@ void Simulation<Space>::upload_walls() {
 }
 
 template <class Space>
+void Simulation<Space>::set_pair_lanes(int lanes) {
+  if (lanes < 1 || lanes > 32 || (lanes & (lanes - 1)) != 0)
+    throw InputError("pair lanes: " + std::to_string(lanes) + " is not one of 1, 2, 4, 8, 16, 32");
+  pair_lanes_ = lanes;
+}
+
+template <class Space>
 Simulation<Space>::Simulation(const Model& model) : model_(model) {
   const int n = static_cast<int>(model.particles.size());
   if (model.dt <= 0.0) throw InputError("simulation: time step must be > 0");
+  constexpr bool host = std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value;
+  pair_lanes_ = host ? 1 : 4;
+  if (const char* env = std::getenv("TUMBLE_PAIR_LANES")) {
+    char* end = nullptr;
+    const long lanes = std::strtol(env, &end, 10);
+    if (end == env || *end != '\0' || lanes < 1 || lanes > 32)
+      throw InputError(std::string("environment TUMBLE_PAIR_LANES='") + env + "': expected one of 1, 2, 4, 8, 16, 32");
+    set_pair_lanes(static_cast<int>(lanes));
+  }
   const double r_max = upload_particles();
   list_.skin = model.skin > 0.0 ? model.skin : 0.4 * r_max;  // 0.2 diameters: measured best of 0.1, 0.2, 0.3 d
   cell_size_ = std::max(2.0 * r_max + list_.skin, 1e-12);
@@ -221,7 +239,7 @@ void Simulation<Space>::compute_forces() {
 template <class Space>
 void Simulation<Space>::compute_forces_at(double t) {
   compute_contact_forces(p_, list_, pairs_, walls_, wall_contacts_, motion_at(t), model_.gravity, model_.dt,
-                         model_.accumulation);
+                         model_.accumulation, pair_lanes_);
 }
 
 // Kick-drift-kick, with the closing half kick of each step fused into the
@@ -428,7 +446,7 @@ ForceProfile Simulation<Space>::profile_forces(int repeats) {
   Kokkos::Timer timer;
   for (int r = 0; r < repeats; ++r)
     compute_contact_forces(p_, list_, pairs_, no_walls, wall_contacts_, motion, model_.gravity, model_.dt,
-                           model_.accumulation);
+                           model_.accumulation, pair_lanes_);
   Kokkos::fence();
   ForceProfile t;
   t.pair_seconds = timer.seconds() / repeats;

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <vector>
 
+#include "core/error.hpp"
 #include "integration/simulation.hpp"
 #include "support/bed.hpp"
 #include "tumble/backend_list.hpp"
@@ -50,4 +51,30 @@ TEMPLATE_LIST_TEST_CASE("batched launches give bitwise the run that checks the l
       CHECK(worst < 1e-9);
     }
   }
+}
+
+// The deterministic kernel with several vector lanes per particle (the GPU
+// default, contacts/pair_forces.hpp) sums a row in another order than one
+// thread does: the same run to rounding, and bitwise the same run to run.
+TEMPLATE_LIST_TEST_CASE("pair lanes: the same forces to rounding, bitwise repeatable", "[physics]",
+                        tumble::EnabledBackends) {
+  auto bed = test::poured_box(300, 0.004, 0.03, 5, Accumulation::deterministic);
+  Simulation<TestType> one(bed.model), four(bed.model), again(bed.model);
+  one.set_pair_lanes(1);
+  four.set_pair_lanes(4);
+  again.set_pair_lanes(4);
+  one.run_steps(300);
+  four.run_steps(300);
+  again.run_steps(300);
+  const HostParticles a = one.download(), b = four.download(), c = again.download();
+  CHECK(b.x == c.x);
+  CHECK(b.force == c.force);
+  REQUIRE(a.id == b.id);
+  double worst = 0, scale = 0;
+  for (std::size_t k = 0; k < a.force.size(); ++k) {
+    worst = std::max(worst, std::fabs(a.force[k] - b.force[k]));
+    scale = std::max(scale, std::fabs(a.force[k]));
+  }
+  CHECK(worst <= 1e-6 * scale);
+  CHECK_THROWS_AS(one.set_pair_lanes(3), InputError);
 }
