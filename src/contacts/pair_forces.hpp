@@ -31,9 +31,11 @@ struct PairTable {
 // Geometry of the contact of particle `self` with particle `other` as seen
 // from `self`, given d = x_other - x_self and |d|^2 < (R_self + R_other)^2.
 // Written so that swapping the two gives the exact negatives (normal,
-// relative velocity), see neighbour_list.hpp.
+// relative velocity), see neighbour_list.hpp. The overlap one step earlier
+// is exact: the drift that led here moved both centres by dt times the
+// velocities they have now.
 KOKKOS_INLINE_FUNCTION void pair_geometry(const PartnerRecord& self, const PartnerRecord& other, Vec3 d, double dist2,
-                                          laws::ContactGeometry& g) {
+                                          double dt, laws::ContactGeometry& g) {
   const double sum = self.radius + other.radius;
   const double dist = std::sqrt(dist2);
   g.normal = (1.0 / dist) * d;
@@ -45,6 +47,7 @@ KOKKOS_INLINE_FUNCTION void pair_geometry(const PartnerRecord& self, const Partn
   g.m_eff = 1.0 / (self.inv_mass + other.inv_mass);
   g.lever = self.radius;
   g.radius = self.radius;
+  g.overlap_before = sum - norm(d - dt * (other.v - self.v));
 }
 
 // Evaluates list entry e (particle `self` with partner j, loaded into
@@ -63,7 +66,7 @@ KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const 
     return false;
   }
   load_motion(p, j, other);
-  pair_geometry(self, other, d, dist2, g);
+  pair_geometry(self, other, d, dist2, dt, g);
   Vec3 delta_t = load3(hist, e);
   r = laws::contact_response(params(self.material * materials + other.material), g, dt, delta_t);
   store3(hist, e, delta_t);

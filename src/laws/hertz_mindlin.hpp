@@ -19,6 +19,7 @@ struct ContactGeometry {
   double m_eff;     // m*
   double lever;     // distance from this particle's centre to the contact point
   double radius;    // this particle's radius (rolling resistance)
+  double overlap_before = 0.0;  // delta_n one step earlier (<= 0: not touching then, or unknown)
 };
 
 struct ContactResponse {
@@ -34,7 +35,8 @@ TUMBLE_HD ContactResponse contact_response(const PairParams& p, const ContactGeo
   const Vec3 v_t = g.velocity - approach * g.normal;
   const NormalForce fn = hertz_normal(p, g.overlap, approach, g.r_eff, g.m_eff);
   delta_t = project_history(delta_t, g.normal);
-  const Vec3 f_t = mindlin_tangential(p, fn.elastic, g.overlap, g.m_eff, v_t, dt, delta_t);
+  rescale_history_for_loading(p, g.overlap, g.overlap_before, delta_t);
+  const Vec3 f_t = mindlin_tangential(p, fn.elastic, fn.total, g.overlap, g.m_eff, v_t, dt, delta_t);
   ContactResponse r;
   r.force = f_t - fn.total * g.normal;
   r.torque = cross(g.lever * g.normal, f_t);

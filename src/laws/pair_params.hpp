@@ -6,15 +6,16 @@
 namespace tumble::laws {
 
 struct Material {
-  double density;        // kg/m3
-  double youngs_modulus; // Pa
-  double poisson_ratio;  // -
+  double density;        // kg/m3 (unused for a rigid wall)
+  double youngs_modulus; // Pa (unused when rigid)
+  double poisson_ratio;  // - (unused when rigid)
+  bool rigid = false;    // a wall that does not deform: the pair's compliance is the other body's alone
 };
 
 // Constants of the contact between two materials.
 struct PairParams {
   double y_star;       // effective Young's modulus Y*, 1/Y* = (1-nu_i^2)/Y_i + (1-nu_j^2)/Y_j
-  double slip_factor;  // (2 - nu) / (2 (1 - nu)), Mindlin's ratio of normal to tangential stiffness
+  double slip_factor;  // Y* / (4 G*): delta_t,max = mu_s delta_n slip_factor (Mindlin; see mix)
   double mu_s;         // sliding friction coefficient
   double mu_r;         // rolling friction coefficient (dimensionless, multiplies R)
   double c_n;          // normal damping coefficient of the non-linear dashpot
@@ -30,13 +31,31 @@ struct Interaction {
   double c_t;
 };
 
+// Compliances of one body: (1 - nu^2) / Y for the normal, (2 - nu) / G for
+// the tangential direction (Johnson 1985, Contact Mechanics, eqs. 4.22 and
+// 7.31: 1/Y* and 1/G* are the sums over the two bodies). A rigid body adds
+// nothing.
+inline double normal_compliance(const Material& m) {
+  return m.rigid ? 0.0 : (1.0 - m.poisson_ratio * m.poisson_ratio) / m.youngs_modulus;
+}
+inline double tangential_compliance(const Material& m) {
+  const double shear_modulus = m.youngs_modulus / (2.0 * (1.0 + m.poisson_ratio));
+  return m.rigid ? 0.0 : (2.0 - m.poisson_ratio) / shear_modulus;
+}
+
+// The slip factor follows from the two stiffnesses. Mindlin's tangential
+// spring starts at k_t = 8 G* a and the law's initial slope is
+// (3/2) mu_s F_cn / delta_t,max; with F_cn = (4/3) Y* a delta_n this gives
+// delta_t,max = mu_s delta_n Y* / (4 G*). For two bodies of one material
+// Y*/(4 G*) = (2 - nu) / (2 (1 - nu)), SPEC.md section 1; for unequal
+// materials and rigid walls this is the exact mixed form (the mean of the
+// two Poisson ratios, used before 2026-12-15, made an aluminium sphere's
+// spring on a nu = 0 wall 13 % too stiff).
 inline PairParams mix(const Material& a, const Material& b, const Interaction& in) {
   PairParams p{};
-  p.y_star = 1.0 / ((1.0 - a.poisson_ratio * a.poisson_ratio) / a.youngs_modulus +
-                    (1.0 - b.poisson_ratio * b.poisson_ratio) / b.youngs_modulus);
-  // For unequal materials nu is averaged; for equal ones this is exact.
-  const double nu = 0.5 * (a.poisson_ratio + b.poisson_ratio);
-  p.slip_factor = (2.0 - nu) / (2.0 * (1.0 - nu));
+  p.y_star = 1.0 / (normal_compliance(a) + normal_compliance(b));
+  const double g_star = 1.0 / (tangential_compliance(a) + tangential_compliance(b));
+  p.slip_factor = p.y_star / (4.0 * g_star);
   p.mu_s = in.mu_s;
   p.mu_r = in.mu_r;
   p.c_n = in.c_n;

@@ -8,8 +8,24 @@
 // delta_t is the contact's history: kept in the current tangent plane
 // (rotated, magnitude preserved, when the normal turns) and clamped to
 // delta_t,max while sliding, where |F_t| = mu_s |F_cn| and the dashpot is off.
-// The sum spring + dashpot is also capped at mu_s |F_cn| (Coulomb), so the
-// dashpot alone can never exceed the friction limit.
+// The sum spring + dashpot is also capped at mu_s min(|F_cn|, |F_n|), the
+// smaller of the elastic and the total (damped, clipped) normal force, so
+// that |F_t| <= mu_s |F_n| holds for the force the contact really carries
+// (Coulomb), also while the dashpot pulls the total below the elastic part.
+//
+// Passivity. The law is a function of the total displacement delta_t and of
+// the current overlap; its stored energy at fixed delta_t grows with the
+// overlap (k_t ~ sqrt(delta_n)), so an impact with a small spin would gain
+// energy during loading. Following the loading/unloading rule of Thornton &
+// Yin (1991, Powder Technol. 65, 153-166) and Thornton, Cummins & Cleary
+// (2011, Powder Technol. 210, 189-197) for Mindlin-Deresiewicz contacts
+// under a varying normal force: when the overlap grows, the history is
+// rescaled so that the tangential spring force is what it was at the old
+// overlap (the incremental form: the new stiffness acts only on new
+// displacement); when it shrinks, the displacement is kept and the force
+// falls with the stiffness. In both cases the stored energy
+// E = mu_s F_cn delta_t,max (xi - (2/5)(1 - (1 - xi)^2.5)) can only fall
+// (checked for every xi and overlap ratio in tests/unit/contact_law_test).
 //
 // Every operation is odd in (n, V_t, delta_t): evaluating the pair from the
 // other side gives exactly the negated force and history, which the full
@@ -32,9 +48,28 @@ TUMBLE_HD Vec3 project_history(Vec3 delta_t, Vec3 n) {
   return in_plane;
 }
 
-// Updates delta_t (already projected) by V_t dt and returns the tangential
-// force on the particle whose relative contact-point velocity is v_t.
-TUMBLE_HD Vec3 mindlin_tangential(const PairParams& p, double f_cn, double overlap, double m_eff,
+// Before the displacement increment of a step: the history rescaled for
+// the change of overlap from `overlap_before` (the previous step's) to
+// `overlap` (see Passivity above). F_ct ~ F_cn g(xi) with
+// g(xi) = 1 - (1 - xi)^1.5; keeping F_ct means g(xi') = g(xi) F_cn/F_cn'.
+// Written with log1p/expm1 so that small xi keeps its relative accuracy.
+TUMBLE_HD void rescale_history_for_loading(const PairParams& p, double overlap, double overlap_before, Vec3& delta_t) {
+  if (!(overlap_before > 0.0) || !(overlap > overlap_before)) return;
+  const double length = norm(delta_t);
+  const double limit_before = p.mu_s * overlap_before * p.slip_factor;
+  if (!(length > 0.0) || !(limit_before > 0.0)) return;
+  // g = 1 at full slip (log1p(-1) would raise a division by zero)
+  const double g_before = length < limit_before ? -std::expm1(1.5 * std::log1p(-length / limit_before)) : 1.0;
+  const double ratio = overlap_before / overlap;
+  const double g_now = g_before * ratio * std::sqrt(ratio);  // F_cn ~ delta^1.5
+  const double xi_now = -std::expm1((2.0 / 3.0) * std::log1p(-g_now));
+  delta_t = (xi_now * p.mu_s * overlap * p.slip_factor / length) * delta_t;
+}
+
+// Updates delta_t (already projected and rescaled) by V_t dt and returns the
+// tangential force on the particle whose relative contact-point velocity is
+// v_t. f_cn: the elastic normal force; f_n: the total (damped, clipped) one.
+TUMBLE_HD Vec3 mindlin_tangential(const PairParams& p, double f_cn, double f_n, double overlap, double m_eff,
                                   Vec3 v_t, double dt, Vec3& delta_t) {
   delta_t += dt * v_t;
   const double slip_limit = p.mu_s * overlap * p.slip_factor;
@@ -43,20 +78,21 @@ TUMBLE_HD Vec3 mindlin_tangential(const PairParams& p, double f_cn, double overl
     delta_t = Vec3{0.0, 0.0, 0.0};
     return Vec3{0.0, 0.0, 0.0};
   }
+  const double cap = p.mu_s * (f_n < f_cn ? f_n : f_cn);  // Coulomb on the force carried
   const double length = norm(delta_t);
+  Vec3 force{0.0, 0.0, 0.0};
   if (length >= slip_limit) {
     // Sliding: clamp the history to the slip limit, pure Coulomb force.
     delta_t = (slip_limit / length) * delta_t;
-    return (-friction_limit / slip_limit) * delta_t;
+    force = (-friction_limit / slip_limit) * delta_t;
+  } else {
+    const double rest = 1.0 - length / slip_limit;  // 1 - xi
+    if (length > 0.0) force = (-friction_limit * (1.0 - rest * std::sqrt(rest)) / length) * delta_t;
+    const double c = p.c_t * std::sqrt(6.0 * m_eff * friction_limit * std::sqrt(rest) / slip_limit);
+    force -= c * v_t;
   }
-  const double rest = 1.0 - length / slip_limit;  // 1 - xi
-  Vec3 force{0.0, 0.0, 0.0};
-  if (length > 0.0) force = (-friction_limit * (1.0 - rest * std::sqrt(rest)) / length) * delta_t;
-  const double c = p.c_t * std::sqrt(6.0 * m_eff * friction_limit * std::sqrt(rest) / slip_limit);
-  force -= c * v_t;
   const double magnitude2 = norm2(force);
-  if (magnitude2 > friction_limit * friction_limit)
-    force = (friction_limit / std::sqrt(magnitude2)) * force;
+  if (magnitude2 > cap * cap) force = (cap > 0.0 ? cap / std::sqrt(magnitude2) : 0.0) * force;
   return force;
 }
 

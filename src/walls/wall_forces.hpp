@@ -133,6 +133,9 @@ struct WallContactSum {
       c.m_eff = 1.0 / p.vel(i, 3);
       c.lever = r;
       c.radius = r;
+      // The overlap before this step's drift, from the approach speed: exact
+      // for a plane at rest, first order in dt for a turning grid wall.
+      c.overlap_before = overlap - dt * dot(c.velocity, c.normal);
       Vec3 delta_t = load3(hist, i * nw + k);
       const int material = static_cast<int>(p.spin(i, 3));
       const auto res = laws::contact_response(params(material * nwm + w.material), c, dt, delta_t);

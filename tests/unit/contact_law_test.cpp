@@ -5,7 +5,8 @@
 //    (CONTRIBUTING.md "How to add a contact law", step 2; docs/physics.md
 //    section 4), and mix(a, b) == mix(b, a);
 //  - the damping clip: |F_n| = max(F_cn + F_dn, 0) (SPEC.md section 1);
-//  - the slip limit: |F_t| <= mu_s F_cn, history clamped to delta_t,max;
+//  - the slip limit: |F_t| <= mu_s min(F_cn, F_n), history clamped to
+//    delta_t,max;
 //  - the rolling stop: apply_rolling_resistance never reverses a spin;
 //  - the Mindlin stick stiffness k_t / k_n = 2 (1 - nu) / (2 - nu), through
 //    the period of small tangential oscillations of a pressed sphere;
@@ -14,6 +15,7 @@
 //    laws/restitution.cpp).
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
@@ -230,11 +232,12 @@ TEST_CASE("the normal force is clipped at zero and never attractive", "[unit]") 
   CHECK(hertz_normal(p, delta, 0.999999 * v_star, r_eff, m_eff).total > 0.0);
 }
 
-TEST_CASE("the tangential force never exceeds mu_s F_cn and sliding clamps the history to the slip limit",
+TEST_CASE("the tangential force never exceeds mu_s min(F_cn, F_n) and sliding clamps the history to the slip limit",
           "[unit]") {
-  // Coulomb: |F_t| <= mu_s F_cn with F_cn the elastic part (docs/physics.md
-  // section 4; also while the total normal force is clipped). The cap
-  // rescales by friction_limit / |F|, which can land 2 ulp above the limit.
+  // Coulomb: |F_t| <= mu_s min(F_cn, F_n), F_cn the elastic part and F_n
+  // the total (damped, clipped) normal force (docs/physics.md section 4;
+  // zero while the total is clipped). The cap rescales by limit / |F|,
+  // which can land 2 ulp above the limit.
   // Sliding, |delta_t| >= delta_t,max = mu_s delta_n (2 - nu)/(2 (1 - nu)),
   // must leave |delta_t| = delta_t,max (4 ulp: a rescale by
   // limit / length), along the predicted displacement, and F_t =
@@ -248,9 +251,13 @@ TEST_CASE("the tangential force never exceeds mu_s F_cn and sliding clamps the h
     const ContactResponse resp = contact_response(c.params, c.geometry, c.dt, d);
     const Vec3 n = c.geometry.normal;
     const Vec3 f_t = resp.force + resp.normal * n;
-    const double limit = c.params.mu_s * r.f_cn;
-    INFO("sample " << k << ": |F_t| " << norm(f_t) << ", mu_s F_cn " << limit);
-    REQUIRE(norm(f_t) <= limit * (1.0 + 4 * eps) + 4 * eps * resp.normal);
+    const double total = std::max(r.f_cn + r.f_dn, 0.0);
+    const double limit = c.params.mu_s * std::min(r.f_cn, total);
+    // F_n = F_cn + F_dn cancels near the clip: its rounding is relative to
+    // F_cn + |F_dn|, not to F_n.
+    const double slack = 8 * eps * c.params.mu_s * (r.f_cn + std::fabs(r.f_dn));
+    INFO("sample " << k << ": |F_t| " << norm(f_t) << ", mu_s min(F_cn, F_n) " << limit);
+    REQUIRE(norm(f_t) <= limit * (1.0 + 4 * eps) + slack + 4 * eps * resp.normal);
     REQUIRE(std::fabs(dot(d, n)) <= 1e-12 * norm(d) + 1e-300);
     if (!(c.params.mu_s > 0.0)) {
       REQUIRE(same_bits(d, Vec3{0.0, 0.0, 0.0}));
@@ -264,7 +271,7 @@ TEST_CASE("the tangential force never exceeds mu_s F_cn and sliding clamps the h
       if (r.clipped()) ++sliding_clipped;
       REQUIRE(std::fabs(norm(d) - r.slip_limit) <= 4 * eps * r.slip_limit);
       const Vec3 coulomb = (-limit / norm(d)) * d;
-      REQUIRE(norm(f_t - coulomb) <= 1e-12 * limit + 8 * eps * resp.normal);
+      REQUIRE(norm(f_t - coulomb) <= 1e-12 * limit + slack + 8 * eps * resp.normal);
     } else {
       ++sticking;
       REQUIRE(norm(d) < r.slip_limit);
@@ -480,4 +487,101 @@ TEST_CASE("for weak damping 1 - e is proportional to c_n with the energy-balance
   // 2.98038 (-1.2e-5), so 5e-5. A dashpot off by a factor sqrt(2) (the
   // ^0.5 SPEC.md warns about) or a wrong power of delta would be far out.
   CHECK(slope == Approx(alpha).epsilon(5e-5));
+}
+
+namespace {
+// Stored energy of the tangential spring at displacement length l and
+// overlap delta, written out from the law's formula (docs/physics.md
+// section 4): E = integral_0^l mu_s F_cn g(s / delta_t,max) ds with
+// g(xi) = 1 - (1 - xi)^1.5, i.e. mu_s F_cn delta_t,max (xi - (2/5)(1 - (1 - xi)^2.5)),
+// integrated here numerically (Simpson) so that the closed form is checked too.
+double spring_energy(const PairParams& p, double r_eff, double delta, double l) {
+  const double f_cn = 4.0 / 3.0 * p.y_star * std::sqrt(r_eff) * std::pow(delta, 1.5);
+  const double limit = p.mu_s * delta * p.slip_factor;
+  const int n = 2000;
+  double sum = 0;
+  for (int k = 0; k <= n; ++k) {
+    const double s = l * k / n;
+    const double xi = std::min(s / limit, 1.0);
+    const double w = (k == 0 || k == n) ? 1 : (k % 2 ? 4 : 2);
+    sum += w * p.mu_s * f_cn * (1.0 - std::pow(1.0 - xi, 1.5));
+  }
+  return sum * l / (3.0 * n);
+}
+}  // namespace
+
+TEST_CASE("the history rescale on loading keeps the spring force and never raises the stored energy", "[unit]") {
+  // docs/physics.md section 4, passivity: when the overlap grows from
+  // delta_0 to delta_1 the displacement is rescaled so that the spring
+  // force is unchanged (Thornton & Yin 1991); when it shrinks the
+  // displacement is kept. Either way the stored energy cannot rise. Without
+  // the rescale it does rise on loading (checked, so that this test can fail).
+  const Material glass{2500.0, 2.16e6, 0.30};
+  const PairParams p = mix(glass, glass, Interaction{0.4, 0.0, 0.0, 0.0});
+  const double r_eff = 0.001;
+  const Vec3 n{0, 0, 1};
+  int raised_without = 0;
+  for (double delta_0 : {1e-6, 2e-5}) {
+    for (double ratio : {0.5, 0.9, 0.999, 1.001, 1.1, 2.0}) {
+      for (double xi : {1e-6, 0.01, 0.3, 0.7, 0.99, 1.0}) {
+        const double delta_1 = delta_0 * ratio;
+        const double l0 = xi * p.mu_s * delta_0 * p.slip_factor;
+        Vec3 d{l0, 0, 0};
+        rescale_history_for_loading(p, delta_1, delta_0, d);
+        CAPTURE(delta_0, ratio, xi);
+        REQUIRE(d.y == 0.0);
+        REQUIRE(d.z == 0.0);
+        REQUIRE(d.x > 0.0);
+        const double e_before = spring_energy(p, r_eff, delta_0, l0);
+        const double e_after = spring_energy(p, r_eff, delta_1, std::min(d.x, p.mu_s * delta_1 * p.slip_factor));
+        CHECK(e_after <= e_before * (1 + 1e-9));
+        if (spring_energy(p, r_eff, delta_1, std::min(l0, p.mu_s * delta_1 * p.slip_factor)) > e_before * (1 + 1e-9))
+          ++raised_without;
+        if (ratio < 1.0) {
+          CHECK(d.x == l0);  // unloading: kept
+        } else {
+          // Loading: F_cn g(xi) is what it was.
+          const double xi_1 = d.x / (p.mu_s * delta_1 * p.slip_factor);
+          const double f_0 = std::pow(delta_0, 1.5) * (1 - std::pow(1 - std::min(xi, 1.0), 1.5));
+          const double f_1 = std::pow(delta_1, 1.5) * (1 - std::pow(1 - xi_1, 1.5));
+          CHECK(f_1 == Approx(f_0).epsilon(1e-8));  // pow near 1 loses ~1e-10 at xi = 1e-6
+        }
+      }
+    }
+  }
+  CHECK(raised_without > 10);
+  // No history, no friction or a first touch: nothing to do.
+  Vec3 zero{0, 0, 0};
+  rescale_history_for_loading(p, 2e-5, 1e-5, zero);
+  CHECK(exactly_equal(zero, Vec3{0, 0, 0}));
+  Vec3 first{1e-9, 0, 0};
+  rescale_history_for_loading(p, 2e-5, -1e-6, first);
+  CHECK(first.x == 1e-9);
+}
+
+TEST_CASE("the slip factor is Y*/(4 G*) of the exact mixed moduli, rigid walls included", "[unit]") {
+  const Interaction in{0.5, 0.0, 0.0, 0.0};
+  // One material: SPEC.md section 1's (2 - nu) / (2 (1 - nu)).
+  for (double nu : {0.0, 0.2, 0.33, 0.45}) {
+    const Material m{2700.0, 70e9, nu};
+    CHECK(mix(m, m, in).slip_factor == Approx((2 - nu) / (2 * (1 - nu))).epsilon(1e-14));
+  }
+  // A rigid wall: the particle's own ratio, whatever the wall says.
+  const Material aluminium{2700.0, 70e9, 0.33};
+  Material wall{0.0, 0.0, 0.0};
+  wall.rigid = true;
+  const PairParams pw = mix(aluminium, wall, in);
+  CHECK(pw.slip_factor == Approx((2 - 0.33) / (2 * (1 - 0.33))).epsilon(1e-14));
+  CHECK(pw.y_star == Approx(70e9 / (1 - 0.33 * 0.33)).epsilon(1e-14));
+  // A very stiff wall with nu = 0 gives the rigid result (the mean-nu form
+  // of the old mix gave 1.099 here, a spring 13 % too stiff).
+  const Material stiff{1.0, 1e30, 0.0};
+  CHECK(mix(aluminium, stiff, in).slip_factor == Approx(pw.slip_factor).epsilon(1e-12));
+  // Two different materials: 1/G* = sum (2 - nu_i) / G_i, G = Y / (2 (1 + nu)).
+  const Material steel{7850.0, 210e9, 0.29}, nylon{1140.0, 2.5e9, 0.40};
+  const double gs = 210e9 / (2 * 1.29), gn = 2.5e9 / (2 * 1.40);
+  const double g_star = 1.0 / ((2 - 0.29) / gs + (2 - 0.40) / gn);
+  const double y_star = 1.0 / ((1 - 0.29 * 0.29) / 210e9 + (1 - 0.40 * 0.40) / 2.5e9);
+  CHECK(mix(steel, nylon, in).slip_factor == Approx(y_star / (4 * g_star)).epsilon(1e-13));
+  CHECK(mix(steel, nylon, in).slip_factor == mix(nylon, steel, in).slip_factor);
 }
