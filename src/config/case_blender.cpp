@@ -85,7 +85,7 @@ void read_fill(const Section& root, BlenderConfig& bc, CaseConfig& c) {
   bc.diameter = f->number("diameter", bc.diameter, Range::above(0));
   bc.polydispersity = f->number("polydispersity", bc.polydispersity, Range::half_open(0, 0.5));
   bc.particle_material = f->required_string("particle_material");
-  bc.particle_material_index = resolve_material(*f, "particle_material", c);
+  bc.particle_material_index = resolve_particle_material(*f, "particle_material", c);
   bc.loading = f->choice("loading", bc.loading, {"axial", "top-bottom", "front-back", "random"});
   bc.seed = static_cast<unsigned>(f->integer("seed", bc.seed, 0, std::numeric_limits<unsigned>::max()));
   bc.settle_time = f->number("settle_time", bc.settle_time, Range::at_least(0));

@@ -18,7 +18,7 @@ void read_particles(const Section& root, CaseConfig& c) {
     p.v = s.vec3("velocity", p.v);
     p.w = s.vec3("angular_velocity", p.w);
     p.radius = s.required_number("radius", Range::above(0));
-    p.material = resolve_material(s, "material", c);
+    p.material = resolve_particle_material(s, "material", c);
     p.species = static_cast<int>(s.integer("species", 0, 0, 1));
     c.particles.push_back(p);
     c.sources.where["particle." + std::to_string(i)] = s.where();

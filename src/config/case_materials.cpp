@@ -49,6 +49,14 @@ int resolve_material(const Section& s, std::string_view key, const CaseConfig& c
                   "; known: " + known_names(c));
 }
 
+int resolve_particle_material(const Section& s, std::string_view key, const CaseConfig& c) {
+  const int i = resolve_material(s, key, c);
+  if (c.materials[static_cast<std::size_t>(i)].m.rigid)
+    s.fail(key, "material '" + c.materials[static_cast<std::size_t>(i)].name +
+                    "' is rigid (rigid = true) and has no density or modulus; particles need both");
+  return i;
+}
+
 void read_materials(const Section& root, CaseConfig& c) {
   const std::vector<Section> entries = root.tables("material");
   if (entries.empty()) {
@@ -60,9 +68,21 @@ void read_materials(const Section& root, CaseConfig& c) {
   for (const Section& s : entries) {
     MaterialConfig m;
     m.name = s.required_string("name");
-    m.m.density = s.required_number("density", Range::above(0));
-    m.m.youngs_modulus = s.required_number("youngs_modulus", Range::above(0));
-    m.m.poisson_ratio = s.required_number("poisson_ratio", Range::half_open(0, 0.5));
+    // A rigid wall does not deform: the contact's compliance is the other
+    // body's alone (laws/pair_params.hpp, mix), so it has no constants, and
+    // giving one would suggest that it matters.
+    m.m.rigid = s.boolean("rigid", false);
+    if (m.m.rigid) {
+      for (const char* key : {"density", "youngs_modulus", "poisson_ratio"})
+        if (s.has(key))
+          s.fail(key, std::string("a rigid material (rigid = true) has no ") + key +
+                          ": the contact uses the other body's elasticity alone; remove the key or set rigid = false");
+      m.m.density = m.m.youngs_modulus = m.m.poisson_ratio = 0.0;
+    } else {
+      m.m.density = s.required_number("density", Range::above(0));
+      m.m.youngs_modulus = s.required_number("youngs_modulus", Range::above(0));
+      m.m.poisson_ratio = s.required_number("poisson_ratio", Range::half_open(0, 0.5));
+    }
     if (c.material_index(m.name) >= 0)
       s.fail("name", "a [[material]] of this name is already defined; names must be unique");
     c.materials.push_back(m);

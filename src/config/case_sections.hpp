@@ -12,6 +12,9 @@ namespace tumble::config::detail {
 // Index of the [[material]] named by `key` (a required string), or an error
 // listing the known names.
 int resolve_material(const Section& s, std::string_view key, const CaseConfig& c);
+// The same for a particle's material, which may not be rigid (particles need
+// a density and a modulus).
+int resolve_particle_material(const Section& s, std::string_view key, const CaseConfig& c);
 
 void read_materials(const Section& root, CaseConfig& c);     // [[material]]
 void read_simulation(const Section& root, CaseConfig& c);    // [simulation], [neighbour]

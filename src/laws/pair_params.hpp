@@ -53,13 +53,14 @@ inline double tangential_compliance(const Material& m) {
 // spring on a nu = 0 wall 13 % too stiff).
 inline PairParams mix(const Material& a, const Material& b, const Interaction& in) {
   PairParams p{};
-  p.y_star = 1.0 / (normal_compliance(a) + normal_compliance(b));
-  const double g_star = 1.0 / (tangential_compliance(a) + tangential_compliance(b));
-  p.slip_factor = p.y_star / (4.0 * g_star);
   p.mu_s = in.mu_s;
   p.mu_r = in.mu_r;
   p.c_n = in.c_n;
   p.c_t = in.c_t;
+  const double normal = normal_compliance(a) + normal_compliance(b);
+  if (!(normal > 0.0)) return p;  // two rigid bodies: never in contact (particles are never rigid)
+  p.y_star = 1.0 / normal;
+  p.slip_factor = (tangential_compliance(a) + tangential_compliance(b)) / (4.0 * normal);  // Y* / (4 G*)
   return p;
 }
 

@@ -164,3 +164,28 @@ TEST_CASE("blender case errors name the table, the key and the line", "[config][
   CHECK_THAT(error_of(t7), Contains(at(t7, "[contact.particle_walls]") + " unknown table [contact.particle_walls] "
                                                                          "(did you mean 'particle_wall'?)"));
 }
+
+TEST_CASE("a rigid wall material has no constants; particles may not be rigid", "[config][unit]") {
+  const std::string steel = "[[material]]\nname = \"steel\"\nrigid = true\n";
+  // Accepted for the blender's walls, with no density, modulus or ratio.
+  const std::string ok = replaced(small_blender, "[blender]\nwall_material = \"glass\"",
+                                  "[blender]\nwall_material = \"steel\"") + steel;
+  const CaseConfig c = read_case_text(ok, "ok.toml", {});
+  REQUIRE(c.materials.size() == 2);
+  CHECK(c.materials[1].m.rigid);
+  CHECK_FALSE(c.materials[0].m.rigid);
+  // A constant given to a rigid material is refused by its key and line.
+  const std::string with_density = ok + "density = 7800\n";
+  CHECK_THAT(error_of(with_density), Contains(at(with_density, "density = 7800") + " [[material]] #1 density = 7800: a rigid material"));
+  // The beads cannot be rigid.
+  const std::string rigid_beads = replaced(ok, "particle_material = \"glass\"", "particle_material = \"steel\"");
+  CHECK_THAT(error_of(rigid_beads), Contains(at(rigid_beads, "particle_material = \"steel\"")));
+  CHECK_THAT(error_of(rigid_beads), Contains("is rigid (rigid = true)"));
+  const std::string rigid_sphere = two_spheres + steel;
+  const std::string t = replaced(rigid_sphere, "radius = 0.01\nmaterial = \"glass\"\nspecies = 1",
+                                 "radius = 0.01\nmaterial = \"steel\"\nspecies = 1");
+  CHECK_THAT(error_of(t), Contains("[[particle]] #1 material = \"steel\": material 'steel' is rigid"));
+  // rigid must be a boolean.
+  const std::string not_bool = replaced(ok, "rigid = true", "rigid = \"yes\"");
+  CHECK_THAT(error_of(not_bool), Contains(at(not_bool, "rigid = \"yes\"")));
+}
