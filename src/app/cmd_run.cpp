@@ -2,6 +2,7 @@
 // the run directory, makes the engine for the chosen backend and hands it to
 // the explicit-case runner (app/explicit_run) or the blender study
 // (app/blender_run). Host only: the backend is chosen in make_engine.
+#include <iostream>
 #include <optional>
 
 #include "app/blender_run.hpp"
@@ -71,6 +72,7 @@ int run_case(const RunOptions& o, const std::string& backend) {
   if (o.resume) run.config = case_to_resume(o, c, dir);
   if (c.blender) run.world = make_blender_world(c, run.log);
   else run.explicit_model = config::build_explicit_model(c);
+  if (const std::string w = config::case_time_step_warning(c); !w.empty()) std::cerr << "warning: " << w << "\n";
   const RunPaths paths = prepare_run_directory(dir, o.resume);
   if (!o.resume) io::write_file_atomically(paths.case_copy(), c.text);
   return run_prepared(o, backend, run, paths);

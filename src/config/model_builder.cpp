@@ -64,7 +64,17 @@ laws::TimeStepLimits case_time_step_limits(const CaseConfig& c) {
       out.hertz = std::min(out.hertz, laws::hertz_contact_time(u.min_radius, mass, y_star, c.characteristic_speed));
     }
   }
-  return laws::limits_from_times(out.rayleigh, out.hertz);
+  return laws::limits_from_times(out.rayleigh, out.hertz, case_damping(c));
+}
+
+std::vector<double> case_damping(const CaseConfig& c) {
+  return {c.particle_particle.resolved.c_n, c.particle_wall.resolved.c_n};
+}
+
+std::string case_time_step_warning(const CaseConfig& c) {
+  if (!c.time_step) return {};
+  const std::string w = laws::restitution_warning(*c.time_step, case_time_step_limits(c), case_damping(c));
+  return w.empty() ? w : c.sources("simulation.time_step") + ": " + w;
 }
 
 Model common_model(const CaseConfig& c) {

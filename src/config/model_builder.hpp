@@ -3,6 +3,9 @@
 // the whole case: the time step against the contact times, particles behind
 // a wall, overlapping particles. Host only.
 #pragma once
+#include <string>
+#include <vector>
+
 #include "config/case_file.hpp"
 #include "model/model.hpp"
 #include "laws/time_step.hpp"
@@ -13,6 +16,11 @@ namespace tumble::config {
 // smallest radius) and their contacts with the walls' materials, at
 // [simulation] characteristic_speed.
 laws::TimeStepLimits case_time_step_limits(const CaseConfig& c);
+// The normal damping coefficients of the case's contact classes.
+std::vector<double> case_damping(const CaseConfig& c);
+// Empty, or a warning naming simulation.time_step when the step given in
+// the case lets a restitution miss by more than laws::restitution_tolerance.
+std::string case_time_step_warning(const CaseConfig& c);
 
 // The parts of a Model every case shares: materials (one table for
 // particles and walls, so indices are the names' indices), interactions,

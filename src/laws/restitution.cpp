@@ -1,5 +1,6 @@
 #include "laws/restitution.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -64,6 +65,63 @@ double damping_from_restitution(double e) {
     (restitution_from_damping(mid) > e ? lo : hi) = mid;
   }
   return 0.5 * (lo + hi);
+}
+
+namespace {
+
+double undamped_duration() {
+  static const double duration = dimensionless_impact(0.0).duration;
+  return duration;
+}
+
+// restitution_step_error with the exact e already known.
+double step_error(double c_n, double exact, double steps) {
+  const double h = undamped_duration() / steps;
+  const double k = std::sqrt(4.5) * c_n;
+  double worst = 0.0;
+  for (int phase = 0; phase < 8; ++phase) {
+    // Approach from a gap of phase/8 of a step: the first touch falls at
+    // different points within a step.
+    double s = -h * phase / 8.0, u = 1.0, a = 0.0;
+    bool touched = false;
+    for (long step = 0; step < 100 * static_cast<long>(steps) + 100; ++step) {
+      u += 0.5 * h * a;  // opening half kick
+      s += h * u;        // drift
+      a = 0.0;
+      if (s > 0.0) {
+        touched = true;
+        const double force = s * std::sqrt(s) + k * std::sqrt(std::sqrt(s)) * u;  // at the half-step velocity
+        a = force > 0.0 ? -force : 0.0;
+      }
+      u += 0.5 * h * a;  // closing half kick
+      if (touched && s <= 0.0) break;
+    }
+    worst = std::max(worst, std::fabs(-u - exact) / exact);
+  }
+  return worst;
+}
+
+}  // namespace
+
+double restitution_step_error(double c_n, double steps) {
+  return step_error(c_n, restitution_from_damping(c_n), steps);
+}
+
+double steps_for_restitution(double c_n, double tolerance, double at_least) {
+  const double exact = restitution_from_damping(c_n);
+  double lo = at_least;
+  if (step_error(c_n, exact, lo) <= tolerance) return lo;
+  double hi = 2.0 * lo;
+  while (step_error(c_n, exact, hi) > tolerance) {
+    lo = hi;
+    hi *= 2.0;
+    if (hi > 1e5) return hi;  // e far below what any case uses
+  }
+  for (int it = 0; it < 12; ++it) {
+    const double mid = 0.5 * (lo + hi);
+    (step_error(c_n, exact, mid) > tolerance ? lo : hi) = mid;
+  }
+  return hi;
 }
 
 }  // namespace tumble::laws

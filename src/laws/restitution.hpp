@@ -25,4 +25,18 @@ double restitution_from_damping(double c_n);
 // Inverse by bisection; e must lie in [0.01, 1]. Accurate to ~1e-7 in e.
 double damping_from_restitution(double e);
 
+// The restitution the engine's integrator (integration/velocity_verlet:
+// kick, drift, force at the half-step velocity, kick) gives with `steps`
+// time steps per undamped contact duration, as the worst relative error
+// against the exact e over 8 phases of the first touch within a step.
+// Why: the dashpot is evaluated with half-step velocities, and at low e it
+// acts over a few steps only, so a step fine enough for the spring can
+// still miss e (e = 0.2 came out 1.4 % low at 44 steps per contact).
+double restitution_step_error(double c_n, double steps);
+
+// The fewest steps per undamped contact duration (>= `at_least`) that keep
+// restitution_step_error(c_n, steps) <= tolerance; found by doubling and
+// bisection, the error falling with the step.
+double steps_for_restitution(double c_n, double tolerance, double at_least);
+
 }  // namespace tumble::laws

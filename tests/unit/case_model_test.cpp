@@ -5,6 +5,7 @@
 
 #include "case_test_support.hpp"
 #include "config/case_file.hpp"
+#include "config/case_reader.hpp"
 #include "config/model_builder.hpp"
 #include "core/error.hpp"
 #include "laws/restitution.hpp"
@@ -103,4 +104,26 @@ TEST_CASE("particles overlapping by more than 1 % of the smaller radius are refu
 
 TEST_CASE("a blender case is not built as an explicit model", "[config][unit]") {
   CHECK_THROWS_AS(build_explicit_model(read_case_text(small_blender, "b.toml")), InputError);
+}
+
+TEST_CASE("a low restitution refines the automatic step, and a given step too coarse for it is warned about",
+          "[config][unit]") {
+  const std::string low = replaced(two_spheres, "restitution = 0.9", "restitution = 0.2");
+  const std::string text = replaced(low, "time_step = 1e-7\n", "");
+  const CaseConfig c = read_case_text(text, "low.toml");
+  const laws::TimeStepLimits l = case_time_step_limits(c);
+  CHECK(l.restitution < l.hertz / 200);  // e = 0.2 needs about 270 steps per contact for 0.5 %
+  CHECK(build_explicit_model(c).dt == l.recommended);
+  CHECK(l.recommended == l.restitution);
+  CHECK(case_time_step_warning(c).empty());  // "auto": nothing to warn about
+  // The old rule's step (a 30th of the contact time) is warned about, naming the key.
+  const std::string coarse = format_number(l.hertz / 30);
+  const std::string given = replaced(low, "time_step = 1e-7", "time_step = " + coarse);
+  const CaseConfig g = read_case_text(given, "given.toml");
+  const std::string w = case_time_step_warning(g);
+  CHECK_THAT(w, Contains("given.toml" + line_tag(given, "time_step") + " [simulation] time_step"));
+  CHECK_THAT(w, Contains("restitution 0.2"));
+  CHECK_THAT(w, Contains("keeps it within 0.5 %"));
+  // e = 0.9 at the case's own step: no warning.
+  CHECK(case_time_step_warning(read_case_text(two_spheres, "two.toml")).empty());
 }
