@@ -34,6 +34,15 @@ struct InteractionConfig {
   laws::Interaction resolved{};             // c_n from e via laws::damping_from_restitution
 };
 
+// [[contact.pair]]: the contacts between two named materials (either may be
+// a particle's or a wall's). Each value given replaces the class value
+// (particle_particle or particle_wall) for that pair; the others stay.
+struct PairContactConfig {
+  int a = -1, b = -1;  // material indices
+  std::optional<double> friction, rolling_friction, restitution, damping, tangential_damping;
+  std::string where;   // "file:line: [[contact.pair]] #i", for messages
+};
+
 // Where each value came from, for errors raised after reading (the model
 // builder's time-step and placement checks). Keys: "simulation.time_step",
 // "particle.<i>", "wall.<i>", "fill.count" (count or fill_fraction);
@@ -107,6 +116,7 @@ struct CaseConfig {
   std::vector<MaterialConfig> materials;    // [[material]]
   InteractionConfig particle_particle;      // [contact.particle_particle]
   InteractionConfig particle_wall;          // [contact.particle_wall]
+  std::vector<PairContactConfig> pair_contacts;  // [[contact.pair]]
 
   std::vector<ParticleSpec> particles;      // [[particle]], material = index into materials
   std::vector<WallInput> walls;             // [[wall]], spec.material = index into materials

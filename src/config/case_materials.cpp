@@ -38,8 +38,9 @@ InteractionConfig read_interaction(const Section& s) {
 
 }  // namespace
 
-int resolve_material(const Section& s, std::string_view key, const CaseConfig& c) {
-  const std::string name = s.required_string(key);
+// The index of material `name`, named by `key` of `s`; an unknown name is
+// refused with the nearest spelling and the known names.
+int material_named(const Section& s, std::string_view key, const std::string& name, const CaseConfig& c) {
   const int i = c.material_index(name);
   if (i >= 0) return i;
   std::set<std::string> names;
@@ -47,6 +48,10 @@ int resolve_material(const Section& s, std::string_view key, const CaseConfig& c
   const std::string near = closest_spelling(name, names);
   s.fail(key, "no [[material]] is named '" + name + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
                   "; known: " + known_names(c));
+}
+
+int resolve_material(const Section& s, std::string_view key, const CaseConfig& c) {
+  return material_named(s, key, s.required_string(key), c);
 }
 
 int resolve_particle_material(const Section& s, std::string_view key, const CaseConfig& c) {
@@ -89,6 +94,41 @@ void read_materials(const Section& root, CaseConfig& c) {
   }
 }
 
+namespace {
+
+// [[contact.pair]]: values for one pair of materials; at least one given.
+void read_pair_contacts(const Section& contact, CaseConfig& c) {
+  for (const Section& s : contact.tables("pair")) {
+    PairContactConfig pc;
+    const auto names = s.strings("between");
+    if (!names) {
+      s.blame_near_miss("between");
+      s.fail("missing key 'between' (the two materials, e.g. between = [\"glass\", \"steel\"])");
+    }
+    if (names->size() != 2) s.fail("between", "expected the names of two materials");
+    pc.a = material_named(s, "between", (*names)[0], c);
+    pc.b = material_named(s, "between", (*names)[1], c);
+    pc.friction = s.optional_number("friction", Range::at_least(0));
+    pc.rolling_friction = s.optional_number("rolling_friction", Range::at_least(0));
+    pc.restitution = s.optional_number("restitution", Range::closed(0.01, 1));
+    pc.damping = s.optional_number("damping", Range::at_least(0));
+    pc.tangential_damping = s.optional_number("tangential_damping", Range::at_least(0));
+    if (pc.restitution && pc.damping)
+      s.fail("damping", "give either restitution or damping, not both (restitution = " +
+                            format_number(*pc.restitution) + " is set too)");
+    if (!pc.friction && !pc.rolling_friction && !pc.restitution && !pc.damping && !pc.tangential_damping)
+      s.fail("gives no value: set at least one of friction, rolling_friction, restitution, damping, "
+             "tangential_damping (the others come from [contact.particle_particle] or [contact.particle_wall])");
+    for (const PairContactConfig& other : c.pair_contacts)
+      if ((other.a == pc.a && other.b == pc.b) || (other.a == pc.b && other.b == pc.a))
+        s.fail("between", "this pair of materials is already given at " + other.where);
+    pc.where = s.where("between");
+    c.pair_contacts.push_back(pc);
+  }
+}
+
+}  // namespace
+
 void read_contacts(const Section& root, CaseConfig& c) {
   const std::optional<Section> contact = root.table("contact");
   const auto missing = [&](const char* which, const std::string& why) {
@@ -111,6 +151,7 @@ void read_contacts(const Section& root, CaseConfig& c) {
     // complete without inventing numbers.
     c.particle_wall = c.particle_particle;
   }
+  if (contact) read_pair_contacts(*contact, c);
 }
 
 }  // namespace tumble::config::detail

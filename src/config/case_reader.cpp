@@ -396,8 +396,24 @@ std::vector<Section> Section::tables(std::string_view key) const {
   toml::array* a = n->as_array();
   if (!a || !a->is_array_of_tables())
     throw InputError(doc_->location(*n) + ": '" + k + "' must be [[" + k + "]] tables, got " + type_phrase(*n));
+  // Nested arrays ([[contact.pair]]) are named by their full path.
+  const std::string full = name_.empty() ? k : name_.substr(1, name_.size() - 2) + "." + k;
   for (std::size_t i = 0; i < a->size(); ++i)
-    out.emplace_back(*doc_, *a->get(i)->as_table(), "[[" + k + "]] #" + std::to_string(i));
+    out.emplace_back(*doc_, *a->get(i)->as_table(), "[[" + full + "]] #" + std::to_string(i));
+  return out;
+}
+
+std::optional<std::vector<std::string>> Section::strings(std::string_view key) const {
+  const toml::node* n = find(key);
+  if (!n) return std::nullopt;
+  const toml::array* a = n->as_array();
+  if (!a) wrong_type(key, *n, "an array of strings");
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < a->size(); ++i) {
+    const toml::node& e = *a->get(i);
+    if (!e.is_string()) fail(key, "entry " + std::to_string(i) + " is " + type_phrase(e) + ", expected a string");
+    out.push_back(e.as_string()->get());
+  }
   return out;
 }
 

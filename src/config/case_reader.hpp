@@ -75,6 +75,7 @@ class Section {
 
   std::optional<std::vector<double>> numbers(std::string_view key, const Range& each) const;
   std::optional<std::vector<long long>> integers(std::string_view key, long long lo, long long hi) const;
+  std::optional<std::vector<std::string>> strings(std::string_view key) const;
 
   // Sub-table [name.key]; nullopt when absent.
   std::optional<Section> table(std::string_view key) const;

@@ -6,6 +6,7 @@
 
 #include "config/case_reader.hpp"
 #include "config/placement_checks.hpp"
+#include "laws/restitution.hpp"
 #include "core/error.hpp"
 
 namespace tumble::config {
@@ -68,7 +69,33 @@ laws::TimeStepLimits case_time_step_limits(const CaseConfig& c) {
 }
 
 std::vector<double> case_damping(const CaseConfig& c) {
-  return {c.particle_particle.resolved.c_n, c.particle_wall.resolved.c_n};
+  std::vector<double> out{c.particle_particle.resolved.c_n, c.particle_wall.resolved.c_n};
+  for (const MaterialPairContact& p : material_pair_contacts(c)) {
+    out.push_back(p.particle_particle.c_n);
+    out.push_back(p.particle_wall.c_n);
+  }
+  return out;
+}
+
+std::vector<MaterialPairContact> material_pair_contacts(const CaseConfig& c) {
+  // Each given value replaces the class's; c_t follows a new c_n unless
+  // given, as in a class table.
+  const auto merged = [](const InteractionConfig& cls, const PairContactConfig& pc) {
+    laws::Interaction in = cls.resolved;
+    if (pc.friction) in.mu_s = *pc.friction;
+    if (pc.rolling_friction) in.mu_r = *pc.rolling_friction;
+    if (pc.restitution || pc.damping) {
+      in.c_n = pc.damping ? *pc.damping : laws::damping_from_restitution(*pc.restitution);
+      in.c_t = pc.tangential_damping.value_or(in.c_n);
+    } else if (pc.tangential_damping) {
+      in.c_t = *pc.tangential_damping;
+    }
+    return in;
+  };
+  std::vector<MaterialPairContact> out;
+  for (const PairContactConfig& pc : c.pair_contacts)
+    out.push_back({pc.a, pc.b, merged(c.particle_particle, pc), merged(c.particle_wall, pc)});
+  return out;
 }
 
 std::string case_time_step_warning(const CaseConfig& c) {
@@ -83,6 +110,7 @@ Model common_model(const CaseConfig& c) {
   m.wall_materials = m.particle_materials;  // one table, so wall indices are the same names
   m.particle_particle = c.particle_particle.resolved;
   m.particle_wall = c.particle_wall.resolved;
+  m.material_pairs = material_pair_contacts(c);
   m.gravity = c.gravity;
   m.accumulation = c.accumulation;
   m.check_every = c.check_every;

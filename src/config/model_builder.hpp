@@ -16,7 +16,9 @@ namespace tumble::config {
 // smallest radius) and their contacts with the walls' materials, at
 // [simulation] characteristic_speed.
 laws::TimeStepLimits case_time_step_limits(const CaseConfig& c);
-// The normal damping coefficients of the case's contact classes.
+// [[contact.pair]] entries merged with the class values they override.
+std::vector<MaterialPairContact> material_pair_contacts(const CaseConfig& c);
+// The normal damping coefficients of the case's contact classes and pairs.
 std::vector<double> case_damping(const CaseConfig& c);
 // Empty, or a warning naming simulation.time_step when the step given in
 // the case lets a restitution miss by more than laws::restitution_tolerance.

@@ -36,14 +36,19 @@ void from_host_vector(const View& v, const std::vector<T>& values) {
   Kokkos::deep_copy(v, h);
 }
 
-// Mixed contact constants for every (a, b) of two material lists, [a * |b| + b].
+// Mixed contact constants for every (a, b) of two material lists, [a * |b| + b],
+// with each pair's constants from the model (class default or override).
 template <class Space>
 Kokkos::View<laws::PairParams*, Space> pair_table(const char* label, const std::vector<laws::Material>& a,
-                                                  const std::vector<laws::Material>& b, const laws::Interaction& in) {
+                                                  const std::vector<laws::Material>& b, const Model& model, bool wall) {
   Kokkos::View<laws::PairParams*, Space> table(std::string(label), std::max<std::size_t>(1, a.size() * b.size()));
   auto h = Kokkos::create_mirror_view(table);
+  const laws::Interaction& class_default = wall ? model.particle_wall : model.particle_particle;
   for (std::size_t i = 0; i < a.size(); ++i)
-    for (std::size_t j = 0; j < b.size(); ++j) h(i * b.size() + j) = laws::mix(a[i], b[j], in);
+    for (std::size_t j = 0; j < b.size(); ++j)
+      h(i * b.size() + j) = laws::mix(a[i], b[j],
+                                      interaction_between(model.material_pairs, class_default, static_cast<int>(i),
+                                                          static_cast<int>(j), wall));
   Kokkos::deep_copy(table, h);
   return table;
 }
@@ -164,10 +169,10 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
   const int nwm = static_cast<int>(model.wall_materials.size());
   pairs_.materials = nm;
   pairs_.params = detail::pair_table<Space>("tumble::Contacts::pair_table", model.particle_materials,
-                                            model.particle_materials, model.particle_particle);
+                                            model.particle_materials, model, false);
   wall_contacts_.wall_materials = nwm;
   wall_contacts_.params = detail::pair_table<Space>("tumble::Walls::pair_table", model.particle_materials,
-                                                    model.wall_materials, model.particle_wall);
+                                                    model.wall_materials, model, true);
 
   upload_walls();
   wall_contacts_.history =

@@ -7,6 +7,7 @@
 #include "core/vec3.hpp"
 #include "laws/pair_params.hpp"
 #include "model/accumulation.hpp"
+#include "model/material_pairs.hpp"
 #include "model/rotation_schedule.hpp"
 #include "model/wall_input.hpp"
 #include "particles/particle_spec.hpp"
@@ -18,6 +19,7 @@ struct Model {
   std::vector<laws::Material> wall_materials;
   laws::Interaction particle_particle{};
   laws::Interaction particle_wall{};
+  std::vector<MaterialPairContact> material_pairs;  // overrides of the two above for named pairs of materials
   std::vector<ParticleSpec> particles;
   std::vector<WallInput> walls;
   RotationSchedule rotation;

@@ -88,3 +88,41 @@ TEMPLATE_LIST_TEST_CASE("a spinning sphere on a plane stops spinning and never r
   CHECK(stopped_at == Approx(t_stop).epsilon(0.02));
   CHECK(sim.download().w[2] == 0.0);
 }
+
+TEMPLATE_LIST_TEST_CASE("a material pair's own friction replaces the class default for that pair only", "[physics]",
+                        tumble::EnabledBackends) {
+  // Two spheres of two materials (the same elastic constants) slide on one
+  // floor; [[contact.pair]] gives the first material's contact with the
+  // floor mu_s = 0.1, the class default is 0.4. Each starts to roll at its
+  // own Coulomb time 2 v0 / (7 mu_s g).
+  const double v0 = 0.5, mu_pair = 0.1, mu_class = 0.4;
+  Model model = sphere_on_plane(mu_class, 0.0, {v0, 0, 0}, {0, 0, 0});
+  const laws::Material glass = test::soft_glass();
+  model.particle_materials = {glass, glass, glass};  // bead A, bead B, floor
+  model.wall_materials = model.particle_materials;   // one list, as a case builds it
+  model.walls[0].spec.material = 2;
+  model.particle_wall = test::with_restitution(0.5, mu_class, 0.0);
+  MaterialPairContact pair;
+  pair.a = 2;  // either order
+  pair.b = 0;
+  pair.particle_particle = model.particle_particle;
+  pair.particle_wall = test::with_restitution(0.5, mu_pair, 0.0);
+  model.material_pairs = {pair};
+  ParticleSpec b = model.particles[0];
+  b.x.y += 10 * r;
+  b.material = 1;
+  model.particles.push_back(b);
+  Simulation<TestType> sim(model);
+  const double t_a = 2 * v0 / (7 * mu_pair * g), t_b = 2 * v0 / (7 * mu_class * g);
+  double found[2] = {-1, -1};
+  while (sim.time() < 1.5 * t_a) {
+    sim.run_steps(2);
+    const HostParticles h = sim.download();
+    for (int i = 0; i < 2; ++i) {
+      const int id = static_cast<int>(h.id[i]);
+      if (found[id] < 0 && h.v[3 * i] - h.w[3 * i + 1] * r < 1e-3 * v0) found[id] = sim.time();
+    }
+  }
+  CHECK(found[0] == Approx(t_a).epsilon(0.02));
+  CHECK(found[1] == Approx(t_b).epsilon(0.02));
+}

@@ -6,7 +6,9 @@
 
 #include "case_test_support.hpp"
 #include "config/case_file.hpp"
+#include "config/model_builder.hpp"
 #include "core/error.hpp"
+#include "laws/restitution.hpp"
 
 using namespace tumble;
 using namespace tumble::config;
@@ -188,4 +190,38 @@ TEST_CASE("a rigid wall material has no constants; particles may not be rigid", 
   // rigid must be a boolean.
   const std::string not_bool = replaced(ok, "rigid = true", "rigid = \"yes\"");
   CHECK_THAT(error_of(not_bool), Contains(at(not_bool, "rigid = \"yes\"")));
+}
+
+TEST_CASE("[[contact.pair]] overrides the class values for one pair of materials", "[config][unit]") {
+  const std::string steel =
+      "[[material]]\nname = \"steel\"\ndensity = 7800\nyoungs_modulus = 2.16e6\npoisson_ratio = 0.3\n";
+  const std::string pair = "[[contact.pair]]\nbetween = [\"steel\", \"glass\"]\nfriction = 0.1\nrestitution = 0.5\n";
+  const std::string ok = small_blender + steel + pair;
+  const CaseConfig c = read_case_text(ok, "ok.toml", {});
+  REQUIRE(c.pair_contacts.size() == 1);
+  CHECK(c.pair_contacts[0].a == 1);
+  CHECK(c.pair_contacts[0].b == 0);
+  const auto merged = material_pair_contacts(c);
+  REQUIRE(merged.size() == 1);
+  CHECK(merged[0].particle_wall.mu_s == 0.1);
+  CHECK(merged[0].particle_particle.mu_s == 0.1);
+  CHECK(merged[0].particle_wall.mu_r == c.particle_wall.resolved.mu_r);  // not given: the class value
+  CHECK(merged[0].particle_wall.c_n == Approx(laws::damping_from_restitution(0.5)));
+  CHECK(merged[0].particle_wall.c_t == merged[0].particle_wall.c_n);
+  // Errors name the entry, key and line.
+  const std::string unknown = replaced(ok, "[\"steel\", \"glass\"]", "[\"steel\", \"glas\"]");
+  CHECK_THAT(error_of(unknown), Contains(at(unknown, "between") + " [[contact.pair]] #0 between"));
+  CHECK_THAT(error_of(unknown), Contains("no [[material]] is named 'glas' (did you mean 'glass'?)"));
+  const std::string one = replaced(ok, "[\"steel\", \"glass\"]", "[\"steel\"]");
+  CHECK_THAT(error_of(one), Contains("expected the names of two materials"));
+  const std::string twice = ok + replaced(pair, "[\"steel\", \"glass\"]", "[\"glass\", \"steel\"]");
+  CHECK_THAT(error_of(twice), Contains("[[contact.pair]] #1 between"));
+  CHECK_THAT(error_of(twice), Contains("this pair of materials is already given at " + at(twice, "between") +
+                                       " [[contact.pair]] #0 between"));
+  const std::string empty = small_blender + steel + "[[contact.pair]]\nbetween = [\"steel\", \"glass\"]\n";
+  CHECK_THAT(error_of(empty), Contains("gives no value"));
+  const std::string both = ok + "damping = 0.3\n";
+  CHECK_THAT(error_of(both), Contains("give either restitution or damping"));
+  const std::string missing = small_blender + steel + "[[contact.pair]]\nfriction = 0.2\n";
+  CHECK_THAT(error_of(missing), Contains("missing key 'between'"));
 }
