@@ -48,21 +48,37 @@ TUMBLE_HD Vec3 project_history(Vec3 delta_t, Vec3 n) {
   return in_plane;
 }
 
+// x^(1/3) for x in [0, 1]: a single-precision cube root refined by one
+// Newton step (relative error ~1e-14; the double std::cbrt costs about as
+// much as the rest of the rescale on the CPU).
+TUMBLE_HD double cube_root(double x) {
+  if (!(x > 0.0)) return 0.0;
+  const double y = std::cbrt(static_cast<float>(x));
+  return y - (y * y * y - x) / (3.0 * y * y);
+}
+
 // Before the displacement increment of a step: the history rescaled for
 // the change of overlap from `overlap_before` (the previous step's) to
 // `overlap` (see Passivity above). F_ct ~ F_cn g(xi) with
 // g(xi) = 1 - (1 - xi)^1.5; keeping F_ct means g(xi') = g(xi) F_cn/F_cn'.
-// Written with log1p/expm1 so that small xi keeps its relative accuracy.
+// Both powers are written without cancellation for small xi:
+//   1 - q^1.5 = (1 - q)(1 + q + q^2) / (1 + q^1.5),          q = 1 - xi
+//   1 - p^(2/3) = (1 - p)(1 + p) / (1 + p^(2/3) + p^(4/3)),   p = 1 - g'
+// (square roots and one cube root; log1p/expm1 doubled the pair cost).
 TUMBLE_HD void rescale_history_for_loading(const PairParams& p, double overlap, double overlap_before, Vec3& delta_t) {
   if (!(overlap_before > 0.0) || !(overlap > overlap_before)) return;
   const double length = norm(delta_t);
   const double limit_before = p.mu_s * overlap_before * p.slip_factor;
   if (!(length > 0.0) || !(limit_before > 0.0)) return;
-  // g = 1 at full slip (log1p(-1) would raise a division by zero)
-  const double g_before = length < limit_before ? -std::expm1(1.5 * std::log1p(-length / limit_before)) : 1.0;
+  double g_before = 1.0;  // full slip
+  if (length < limit_before) {
+    const double xi = length / limit_before, q = 1.0 - xi;
+    g_before = xi * (1.0 + q + q * q) / (1.0 + q * std::sqrt(q));
+  }
   const double ratio = overlap_before / overlap;
   const double g_now = g_before * ratio * std::sqrt(ratio);  // F_cn ~ delta^1.5
-  const double xi_now = -std::expm1((2.0 / 3.0) * std::log1p(-g_now));
+  const double rest = 1.0 - g_now, c = cube_root(rest * rest);
+  const double xi_now = g_now * (1.0 + rest) / (1.0 + c + c * c);
   delta_t = (xi_now * p.mu_s * overlap * p.slip_factor / length) * delta_t;
 }
 
