@@ -35,7 +35,7 @@ TUMBLE_HD ContactResponse contact_response(const PairParams& p, const ContactGeo
   const Vec3 v_t = g.velocity - approach * g.normal;
   const NormalForce fn = hertz_normal(p, g.overlap, approach, g.r_eff, g.m_eff);
   delta_t = project_history(delta_t, g.normal);
-  rescale_history_for_loading(p, g.overlap, g.overlap_before, delta_t);
+  rescale_history_for_loading(g.overlap, g.overlap_before, delta_t);
   const Vec3 f_t = mindlin_tangential(p, fn.elastic, fn.total, g.overlap, g.m_eff, v_t, dt, delta_t);
   ContactResponse r;
   r.force = f_t - fn.total * g.normal;

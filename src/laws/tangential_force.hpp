@@ -24,8 +24,7 @@
 // overlap (the incremental form: the new stiffness acts only on new
 // displacement); when it shrinks, the displacement is kept and the force
 // falls with the stiffness. In both cases the stored energy
-// E = mu_s F_cn delta_t,max (xi - (2/5)(1 - (1 - xi)^2.5)) can only fall
-// (checked for every xi and overlap ratio in tests/unit/contact_law_test).
+// E = mu_s F_cn delta_t,max (xi - (2/5)(1 - (1 - xi)^2.5)) can only fall.
 //
 // Every operation is odd in (n, V_t, delta_t): evaluating the pair from the
 // other side gives exactly the negated force and history, which the full
@@ -48,38 +47,18 @@ TUMBLE_HD Vec3 project_history(Vec3 delta_t, Vec3 n) {
   return in_plane;
 }
 
-// x^(1/3) for x in [0, 1]: a single-precision cube root refined by one
-// Newton step (relative error ~1e-14; the double std::cbrt costs about as
-// much as the rest of the rescale on the CPU).
-TUMBLE_HD double cube_root(double x) {
-  if (!(x > 0.0)) return 0.0;
-  const double y = std::cbrt(static_cast<float>(x));
-  return y - (y * y * y - x) / (3.0 * y * y);
-}
-
 // Before the displacement increment of a step: the history rescaled for
 // the change of overlap from `overlap_before` (the previous step's) to
-// `overlap` (see Passivity above). F_ct ~ F_cn g(xi) with
-// g(xi) = 1 - (1 - xi)^1.5; keeping F_ct means g(xi') = g(xi) F_cn/F_cn'.
-// Both powers are written without cancellation for small xi:
-//   1 - q^1.5 = (1 - q)(1 + q + q^2) / (1 + q^1.5),          q = 1 - xi
-//   1 - p^(2/3) = (1 - p)(1 + p) / (1 + p^(2/3) + p^(4/3)),   p = 1 - g'
-// (square roots and one cube root; log1p/expm1 doubled the pair cost).
-TUMBLE_HD void rescale_history_for_loading(const PairParams& p, double overlap, double overlap_before, Vec3& delta_t) {
+// `overlap` (see Passivity above). Mindlin's tangential stiffness is
+// k_t = 8 G* a with a = sqrt(R* delta_n); scaling delta_t by
+// sqrt(delta_0 / delta_n) keeps k_t |delta_t|, the force of a sticking
+// contact (exactly for small xi; near full slip the force may rise by up to
+// the concavity of g, the stored energy never: checked for every xi and
+// overlap ratio in tests/unit/contact_law_test). One square root: an exact
+// inversion of g(xi) cost a cube root and doubled the pair time.
+TUMBLE_HD void rescale_history_for_loading(double overlap, double overlap_before, Vec3& delta_t) {
   if (!(overlap_before > 0.0) || !(overlap > overlap_before)) return;
-  const double length = norm(delta_t);
-  const double limit_before = p.mu_s * overlap_before * p.slip_factor;
-  if (!(length > 0.0) || !(limit_before > 0.0)) return;
-  double g_before = 1.0;  // full slip
-  if (length < limit_before) {
-    const double xi = length / limit_before, q = 1.0 - xi;
-    g_before = xi * (1.0 + q + q * q) / (1.0 + q * std::sqrt(q));
-  }
-  const double ratio = overlap_before / overlap;
-  const double g_now = g_before * ratio * std::sqrt(ratio);  // F_cn ~ delta^1.5
-  const double rest = 1.0 - g_now, c = cube_root(rest * rest);
-  const double xi_now = g_now * (1.0 + rest) / (1.0 + c + c * c);
-  delta_t = (xi_now * p.mu_s * overlap * p.slip_factor / length) * delta_t;
+  delta_t = std::sqrt(overlap_before / overlap) * delta_t;
 }
 
 // Updates delta_t (already projected and rescaled) by V_t dt and returns the

@@ -510,52 +510,51 @@ double spring_energy(const PairParams& p, double r_eff, double delta, double l) 
 }
 }  // namespace
 
-TEST_CASE("the history rescale on loading keeps the spring force and never raises the stored energy", "[unit]") {
+TEST_CASE("the history rescale on loading never raises the stored energy and keeps a sticking force", "[unit]") {
   // docs/physics.md section 4, passivity: when the overlap grows from
-  // delta_0 to delta_1 the displacement is rescaled so that the spring
-  // force is unchanged (Thornton & Yin 1991); when it shrinks the
-  // displacement is kept. Either way the stored energy cannot rise. Without
-  // the rescale it does rise on loading (checked, so that this test can fail).
+  // delta_0 to delta_1 the displacement is scaled by sqrt(delta_0/delta_1),
+  // which keeps k_t |delta_t| (k_t ~ a ~ sqrt(delta_n), Thornton & Yin 1991);
+  // when it shrinks the displacement is kept. Either way the stored energy
+  // cannot rise. Without the rescale it does rise on loading (checked, so
+  // that this test can fail).
   const Material glass{2500.0, 2.16e6, 0.30};
   const PairParams p = mix(glass, glass, Interaction{0.4, 0.0, 0.0, 0.0});
   const double r_eff = 0.001;
-  const Vec3 n{0, 0, 1};
   int raised_without = 0;
   for (double delta_0 : {1e-6, 2e-5}) {
-    for (double ratio : {0.5, 0.9, 0.999, 1.001, 1.1, 2.0}) {
-      for (double xi : {1e-6, 0.01, 0.3, 0.7, 0.99, 1.0}) {
+    for (double ratio : {0.5, 0.9, 0.999, 1.0 + 1e-6, 1.001, 1.1, 2.0, 10.0}) {
+      for (double xi : {1e-6, 0.01, 0.3, 0.7, 0.9, 0.99, 0.999, 1.0}) {
         const double delta_1 = delta_0 * ratio;
         const double l0 = xi * p.mu_s * delta_0 * p.slip_factor;
         Vec3 d{l0, 0, 0};
-        rescale_history_for_loading(p, delta_1, delta_0, d);
+        rescale_history_for_loading(delta_1, delta_0, d);
         CAPTURE(delta_0, ratio, xi);
         REQUIRE(d.y == 0.0);
         REQUIRE(d.z == 0.0);
         REQUIRE(d.x > 0.0);
+        const double limit_1 = p.mu_s * delta_1 * p.slip_factor;
         const double e_before = spring_energy(p, r_eff, delta_0, l0);
-        const double e_after = spring_energy(p, r_eff, delta_1, std::min(d.x, p.mu_s * delta_1 * p.slip_factor));
+        const double e_after = spring_energy(p, r_eff, delta_1, std::min(d.x, limit_1));
         CHECK(e_after <= e_before * (1 + 1e-9));
-        if (spring_energy(p, r_eff, delta_1, std::min(l0, p.mu_s * delta_1 * p.slip_factor)) > e_before * (1 + 1e-9))
-          ++raised_without;
+        if (spring_energy(p, r_eff, delta_1, std::min(l0, limit_1)) > e_before * (1 + 1e-9)) ++raised_without;
         if (ratio < 1.0) {
           CHECK(d.x == l0);  // unloading: kept
-        } else {
-          // Loading: F_cn g(xi) is what it was.
-          const double xi_1 = d.x / (p.mu_s * delta_1 * p.slip_factor);
-          const double f_0 = std::pow(delta_0, 1.5) * (1 - std::pow(1 - std::min(xi, 1.0), 1.5));
-          const double f_1 = std::pow(delta_1, 1.5) * (1 - std::pow(1 - xi_1, 1.5));
-          CHECK(f_1 == Approx(f_0).epsilon(1e-8));  // pow near 1 loses ~1e-10 at xi = 1e-6
+        } else if (xi <= 0.01) {
+          // Sticking: F_cn g(xi) is kept to O(xi).
+          const double f_0 = std::pow(delta_0, 1.5) * (1 - std::pow(1 - xi, 1.5));
+          const double f_1 = std::pow(delta_1, 1.5) * (1 - std::pow(1 - d.x / limit_1, 1.5));
+          CHECK(f_1 == Approx(f_0).epsilon(xi));
         }
       }
     }
   }
   CHECK(raised_without > 10);
-  // No history, no friction or a first touch: nothing to do.
+  // No history, or a first touch: nothing to do.
   Vec3 zero{0, 0, 0};
-  rescale_history_for_loading(p, 2e-5, 1e-5, zero);
+  rescale_history_for_loading(2e-5, 1e-5, zero);
   CHECK(exactly_equal(zero, Vec3{0, 0, 0}));
   Vec3 first{1e-9, 0, 0};
-  rescale_history_for_loading(p, 2e-5, -1e-6, first);
+  rescale_history_for_loading(2e-5, -1e-6, first);
   CHECK(first.x == 1e-9);
 }
 
