@@ -14,6 +14,14 @@ std::string known_names(const CaseConfig& c) {
   return list;
 }
 
+// Normal damping is given as restitution or as damping, never both.
+void refuse_both_dampings(const Section& s, const std::optional<double>& restitution,
+                          const std::optional<double>& damping) {
+  if (restitution && damping)
+    s.fail("damping", "give either restitution or damping, not both (restitution = " + format_number(*restitution) +
+                          " is set too)");
+}
+
 InteractionConfig read_interaction(const Section& s) {
   InteractionConfig in;
   in.friction = s.required_number("friction", Range::at_least(0));
@@ -21,9 +29,7 @@ InteractionConfig read_interaction(const Section& s) {
   in.restitution = s.optional_number("restitution", Range::closed(0.01, 1));
   in.damping = s.optional_number("damping", Range::at_least(0));
   in.tangential_damping = s.optional_number("tangential_damping", Range::at_least(0));
-  if (in.restitution && in.damping)
-    s.fail("damping", "give either restitution or damping, not both (restitution = " +
-                          format_number(*in.restitution) + " is set too)");
+  refuse_both_dampings(s, in.restitution, in.damping);
   if (!in.restitution && !in.damping) {
     s.blame_near_miss("restitution");
     s.blame_near_miss("damping");
@@ -113,9 +119,7 @@ void read_pair_contacts(const Section& contact, CaseConfig& c) {
     pc.restitution = s.optional_number("restitution", Range::closed(0.01, 1));
     pc.damping = s.optional_number("damping", Range::at_least(0));
     pc.tangential_damping = s.optional_number("tangential_damping", Range::at_least(0));
-    if (pc.restitution && pc.damping)
-      s.fail("damping", "give either restitution or damping, not both (restitution = " +
-                            format_number(*pc.restitution) + " is set too)");
+    refuse_both_dampings(s, pc.restitution, pc.damping);
     if (!pc.friction && !pc.rolling_friction && !pc.restitution && !pc.damping && !pc.tangential_damping)
       s.fail("gives no value: set at least one of friction, rolling_friction, restitution, damping, "
              "tangential_damping (the others come from [contact.particle_particle] or [contact.particle_wall])");

@@ -130,24 +130,19 @@ KOKKOS_INLINE_FUNCTION void store_total(const ParticleState<Space>& p, int i, Ve
 template <class Space>
 void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntries<Space>& entries,
                                   const WallContactSum<Space>& walls_of, Vec3 gravity, double dt) {
-  const auto off = entries.off;
-  const auto part = entries.part;
-  const auto hist = entries.hist;
-  const auto params = entries.params;
-  const int nm = entries.nm;
-  const auto stale = entries.stale;
+  const PairEntries<Space> e = entries;  // captured by value (CUDA lambdas)
   Kokkos::parallel_for(
       "tumble::Contacts::forces", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
-        if (stale() != 0) return;
+        if (e.stale() != 0) return;
         const PartnerRecord self = load_partner(p, i);
         Vec3 f = (1.0 / self.inv_mass) * gravity;
         Vec3 t{0.0, 0.0, 0.0};
         double roll = 0.0;
-        for (int e = off(i); e < off(i + 1); ++e) {
+        for (int k = e.off(i); k < e.off(i + 1); ++k) {
           PartnerRecord other;
           laws::ContactGeometry g;
           laws::ContactResponse r;
-          if (!evaluate_entry(p, self, part(e), hist, params, nm, e, dt, other, g, r)) continue;
+          if (!evaluate_entry(p, self, e.part(k), e.hist, e.params, e.nm, k, dt, other, g, r)) continue;
           f += r.force;
           t += r.torque;
           roll += r.rolling;
@@ -168,14 +163,9 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
 template <class Space>
 void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const PairEntries<Space>& entries,
                                         const WallContactSum<Space>& walls_of, Vec3 gravity, double dt) {
-  const auto off = entries.off;
-  const auto part = entries.part;
-  const auto hist = entries.hist;
-  const auto params = entries.params;
-  const int nm = entries.nm;
-  const auto stale = entries.stale;
+  const PairEntries<Space> e = entries;  // captured by value (CUDA lambdas)
   const int n = p.n;
-  const int lanes = entries.lanes;
+  const int lanes = e.lanes;
   // 128 threads per GPU block; a CPU team is one thread (its lanes run in order).
   constexpr bool host = std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value;
   const int team = host ? 1 : std::max(1, 128 / lanes);
@@ -184,16 +174,16 @@ void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const Pai
       "tumble::Contacts::forces_lanes", Policy((n + team - 1) / team, team, lanes),
       KOKKOS_LAMBDA(const typename Policy::member_type& m) {
         const int i = m.league_rank() * m.team_size() + m.team_rank();
-        if (i >= n || stale() != 0) return;  // all lanes of a particle leave together
+        if (i >= n || e.stale() != 0) return;  // all lanes of a particle leave together
         const PartnerRecord self = load_partner(p, i);
         PairTotal pairs;
         Kokkos::parallel_reduce(
-            Kokkos::ThreadVectorRange(m, off(i), off(i + 1)),
-            [&](int e, PairTotal& sum) {
+            Kokkos::ThreadVectorRange(m, e.off(i), e.off(i + 1)),
+            [&](int k, PairTotal& sum) {
               PartnerRecord other;
               laws::ContactGeometry g;
               laws::ContactResponse r;
-              if (!evaluate_entry(p, self, part(e), hist, params, nm, e, dt, other, g, r)) return;
+              if (!evaluate_entry(p, self, e.part(k), e.hist, e.params, e.nm, k, dt, other, g, r)) return;
               sum.force += r.force;
               sum.torque += r.torque;
               sum.rolling += r.rolling;
