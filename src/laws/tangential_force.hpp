@@ -20,10 +20,11 @@
 // Yin (1991, Powder Technol. 65, 153-166) and Thornton, Cummins & Cleary
 // (2011, Powder Technol. 210, 189-197) for Mindlin-Deresiewicz contacts
 // under a varying normal force: when the overlap grows, the history is
-// rescaled so that the tangential spring force is what it was at the old
-// overlap (the incremental form: the new stiffness acts only on new
-// displacement); when it shrinks, the displacement is kept and the force
-// falls with the stiffness. In both cases the stored energy
+// scaled by sqrt(delta_0 / delta_n) so that k_t |delta_t|, the force of a
+// sticking contact, is what it was at the old overlap (the incremental
+// form: the new stiffness acts only on new displacement); when it shrinks,
+// the displacement is kept and the force falls with the stiffness. In both
+// cases the stored energy
 // E = mu_s F_cn delta_t,max (xi - (2/5)(1 - (1 - xi)^2.5)) can only fall.
 //
 // Every operation is odd in (n, V_t, delta_t): evaluating the pair from the
