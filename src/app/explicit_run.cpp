@@ -23,7 +23,7 @@ void write_trajectory_rows(const Engine& engine, const config::CaseConfig& c, io
     for (int i = 0; i < h.n; ++i)
       if (h.id[i] == want) {
         std::vector<double> row = {engine.time(), double(want)};
-        for (const auto* a : {&h.x, &h.v, &h.w, &h.force})
+        for (const auto* a : {&h.x, &h.v, &h.w, &h.force, &h.torque})
           for (int k = 0; k < 3; ++k) row.push_back((*a)[3 * i + k]);
         trajectory.write_row(row);
       }
@@ -52,7 +52,8 @@ void write_final_state(const Engine& engine, const RunPaths& paths) {
 int run_explicit(Engine& engine, const RunOptions& o, const config::CaseConfig& c, const RunPaths& paths) {
   const double dt = engine.dt();
   io::CsvWriter trajectory(paths.dir + "/trajectory.csv",
-                           {"time", "id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy", "fz"});
+                           {"time", "id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy", "fz", "tx", "ty",
+                            "tz"});  // columns: docs/output-files.md, "trajectory.csv"
   const long total = static_cast<long>(std::ceil(c.duration / dt - 1e-9));
   const long every = c.trajectory_interval > 0 ? std::max(1L, std::lround(c.trajectory_interval / dt)) : 1;
   InterruptGuard guard;

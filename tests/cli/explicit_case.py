@@ -38,7 +38,7 @@ if not os.path.isfile(os.path.join(out, "trajectory.csv")):
 leftovers = [f for f in os.listdir(out) if ".tmp-" in f or f.endswith(".partial")]
 T.check(not leftovers, f"no temporaries or .partial files left ({leftovers})")
 
-traj_cols = ["time", "id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy", "fz"]
+traj_cols = ["time", "id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy", "fz", "tx", "ty", "tz"]
 header, rows = T.read_csv(os.path.join(out, "trajectory.csv"))
 T.check(header == traj_cols, f"trajectory.csv columns {header}")
 rows = [[float(v) for v in r] for r in rows]
