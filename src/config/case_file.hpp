@@ -25,22 +25,29 @@ struct MaterialConfig {
 
 // One [contact.*] table. Exactly one of restitution / damping is given;
 // `resolved` holds the constants the contact law uses.
-struct InteractionConfig {
-  double friction = 0;                      // mu_s >= 0
-  double rolling_friction = 0;              // mu_r >= 0, multiplies R
+// The damping keys of a contact table: normal damping as restitution or
+// as damping (never both), and the tangential damping. A base of both
+// contact tables, which read it the same way.
+struct DampingConfig {
   std::optional<double> restitution;        // e in [0.01, 1]
   std::optional<double> damping;            // c_n >= 0
   std::optional<double> tangential_damping; // c_t >= 0; absent -> c_n
+};
+
+struct InteractionConfig : DampingConfig {
+  double friction = 0;                      // mu_s >= 0
+  double rolling_friction = 0;              // mu_r >= 0, multiplies R
   laws::Interaction resolved{};             // c_n from e via laws::damping_from_restitution
 };
 
 // [[contact.pair]]: the contacts between two named materials (either may be
 // a particle's or a wall's). Each value given replaces the class value
 // (particle_particle or particle_wall) for that pair; the others stay.
-struct PairContactConfig {
+struct PairContactConfig : DampingConfig {
   int a = -1, b = -1;  // material indices
-  std::optional<double> friction, rolling_friction, restitution, damping, tangential_damping;
+  std::optional<double> friction, rolling_friction;
   std::string where;   // "file:line: [[contact.pair]] #i", for messages
+  MaterialPairContact resolved;  // merged with both class values, c_n calibrated once
 };
 
 // Where each value came from, for errors raised after reading (the model

@@ -14,31 +14,33 @@ std::string known_names(const CaseConfig& c) {
   return list;
 }
 
-// Normal damping is given as restitution or as damping, never both.
-void refuse_both_dampings(const Section& s, const std::optional<double>& restitution,
-                          const std::optional<double>& damping) {
-  if (restitution && damping)
-    s.fail("damping", "give either restitution or damping, not both (restitution = " + format_number(*restitution) +
+// The damping keys of [contact.*] or [[contact.pair]].
+DampingConfig read_damping(const Section& s) {
+  DampingConfig d;
+  d.restitution = s.optional_number("restitution", Range::closed(0.01, 1));
+  d.damping = s.optional_number("damping", Range::at_least(0));
+  d.tangential_damping = s.optional_number("tangential_damping", Range::at_least(0));
+  if (d.restitution && d.damping)
+    s.fail("damping", "give either restitution or damping, not both (restitution = " + format_number(*d.restitution) +
                           " is set too)");
+  return d;
 }
 
 InteractionConfig read_interaction(const Section& s) {
   InteractionConfig in;
   in.friction = s.required_number("friction", Range::at_least(0));
   in.rolling_friction = s.required_number("rolling_friction", Range::at_least(0));
-  in.restitution = s.optional_number("restitution", Range::closed(0.01, 1));
-  in.damping = s.optional_number("damping", Range::at_least(0));
-  in.tangential_damping = s.optional_number("tangential_damping", Range::at_least(0));
-  refuse_both_dampings(s, in.restitution, in.damping);
-  if (!in.restitution && !in.damping) {
+  DampingConfig& d = in;
+  d = read_damping(s);
+  if (!d.restitution && !d.damping) {
     s.blame_near_miss("restitution");
     s.blame_near_miss("damping");
     s.fail("missing key 'restitution' (in [0.01, 1]) or 'damping' (normal damping coefficient c_n >= 0)");
   }
   // The calibration integrates the contact ODE, so e -> c_n holds for the
   // force law exactly as the kernels apply it (laws/restitution.hpp).
-  const double c_n = in.damping ? *in.damping : laws::damping_from_restitution(*in.restitution);
-  in.resolved = {in.friction, in.rolling_friction, c_n, in.tangential_damping.value_or(c_n)};
+  const double c_n = d.damping ? *d.damping : laws::damping_from_restitution(*d.restitution);
+  in.resolved = {in.friction, in.rolling_friction, c_n, d.tangential_damping.value_or(c_n)};
   return in;
 }
 
@@ -102,7 +104,24 @@ void read_materials(const Section& root, CaseConfig& c) {
 
 namespace {
 
+// The class values `cls` with those a [[contact.pair]] gives in their
+// place; c_t follows a new c_n unless given, as in a class table.
+laws::Interaction merged(const InteractionConfig& cls, const PairContactConfig& pc) {
+  laws::Interaction in = cls.resolved;
+  if (pc.friction) in.mu_s = *pc.friction;
+  if (pc.rolling_friction) in.mu_r = *pc.rolling_friction;
+  const DampingConfig& d = pc;
+  if (d.restitution || d.damping) {
+    in.c_n = d.damping ? *d.damping : laws::damping_from_restitution(*d.restitution);
+    in.c_t = d.tangential_damping.value_or(in.c_n);
+  } else if (d.tangential_damping) {
+    in.c_t = *d.tangential_damping;
+  }
+  return in;
+}
+
 // [[contact.pair]]: values for one pair of materials; at least one given.
+// Read after both class tables, which the pair's missing values come from.
 void read_pair_contacts(const Section& contact, CaseConfig& c) {
   for (const Section& s : contact.tables("pair")) {
     PairContactConfig pc;
@@ -116,17 +135,16 @@ void read_pair_contacts(const Section& contact, CaseConfig& c) {
     pc.b = material_named(s, "between", (*names)[1], c);
     pc.friction = s.optional_number("friction", Range::at_least(0));
     pc.rolling_friction = s.optional_number("rolling_friction", Range::at_least(0));
-    pc.restitution = s.optional_number("restitution", Range::closed(0.01, 1));
-    pc.damping = s.optional_number("damping", Range::at_least(0));
-    pc.tangential_damping = s.optional_number("tangential_damping", Range::at_least(0));
-    refuse_both_dampings(s, pc.restitution, pc.damping);
-    if (!pc.friction && !pc.rolling_friction && !pc.restitution && !pc.damping && !pc.tangential_damping)
+    DampingConfig& d = pc;
+    d = read_damping(s);
+    if (!pc.friction && !pc.rolling_friction && !d.restitution && !d.damping && !d.tangential_damping)
       s.fail("gives no value: set at least one of friction, rolling_friction, restitution, damping, "
              "tangential_damping (the others come from [contact.particle_particle] or [contact.particle_wall])");
     for (const PairContactConfig& other : c.pair_contacts)
       if ((other.a == pc.a && other.b == pc.b) || (other.a == pc.b && other.b == pc.a))
         s.fail("between", "this pair of materials is already given at " + other.where);
     pc.where = s.where("between");
+    pc.resolved = {pc.a, pc.b, merged(c.particle_particle, pc), merged(c.particle_wall, pc)};
     c.pair_contacts.push_back(pc);
   }
 }

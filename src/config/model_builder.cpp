@@ -6,7 +6,6 @@
 
 #include "config/case_reader.hpp"
 #include "config/placement_checks.hpp"
-#include "laws/restitution.hpp"
 #include "core/error.hpp"
 
 namespace tumble::config {
@@ -78,23 +77,8 @@ std::vector<double> case_damping(const CaseConfig& c) {
 }
 
 std::vector<MaterialPairContact> material_pair_contacts(const CaseConfig& c) {
-  // Each given value replaces the class's; c_t follows a new c_n unless
-  // given, as in a class table.
-  const auto merged = [](const InteractionConfig& cls, const PairContactConfig& pc) {
-    laws::Interaction in = cls.resolved;
-    if (pc.friction) in.mu_s = *pc.friction;
-    if (pc.rolling_friction) in.mu_r = *pc.rolling_friction;
-    if (pc.restitution || pc.damping) {
-      in.c_n = pc.damping ? *pc.damping : laws::damping_from_restitution(*pc.restitution);
-      in.c_t = pc.tangential_damping.value_or(in.c_n);
-    } else if (pc.tangential_damping) {
-      in.c_t = *pc.tangential_damping;
-    }
-    return in;
-  };
   std::vector<MaterialPairContact> out;
-  for (const PairContactConfig& pc : c.pair_contacts)
-    out.push_back({pc.a, pc.b, merged(c.particle_particle, pc), merged(c.particle_wall, pc)});
+  for (const PairContactConfig& pc : c.pair_contacts) out.push_back(pc.resolved);
   return out;
 }
 

@@ -16,7 +16,8 @@ namespace tumble::config {
 // smallest radius) and their contacts with the walls' materials, at
 // [simulation] characteristic_speed.
 laws::TimeStepLimits case_time_step_limits(const CaseConfig& c);
-// [[contact.pair]] entries merged with the class values they override.
+// [[contact.pair]] entries merged with the class values they override
+// (resolved when the case is read).
 std::vector<MaterialPairContact> material_pair_contacts(const CaseConfig& c);
 // The normal damping coefficients of the case's contact classes and pairs.
 std::vector<double> case_damping(const CaseConfig& c);

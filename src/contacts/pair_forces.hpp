@@ -200,46 +200,29 @@ void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const Pai
 template <class Space>
 void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Space>& entries,
                            const WallContactSum<Space>& walls_of, Vec3 gravity, double dt) {
-  const auto off = entries.off;
-  const auto part = entries.part;
-  const auto hist = entries.hist;
-  const auto params = entries.params;
-  const int nm = entries.nm;
-  const auto stale = entries.stale;
-  const bool has_walls = walls_of.nw > 0;
+  const PairEntries<Space> e = entries;  // captured by value (CUDA lambdas)
   Kokkos::parallel_for(
       "tumble::Contacts::forces_init", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
-        if (stale() != 0) return;
-        Vec3 f = (1.0 / p.vel(i, 3)) * gravity;
-        Vec3 t{0.0, 0.0, 0.0};
-        double roll = 0.0;
-        if (has_walls) {
-          const WallSum s = walls_of(i);
-          f = f + s.force;
-          t = s.torque;
-          roll = s.rolling;
-        }
-        store3(p.load, i, f);
-        p.load(i, 3) = roll;
-        store3(p.torque, i, t);
+        if (e.stale() != 0) return;
+        store_total(p, i, (1.0 / p.vel(i, 3)) * gravity, Vec3{0.0, 0.0, 0.0}, 0.0, walls_of);
       });
   Kokkos::parallel_for(
       "tumble::Contacts::forces_atomic", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
-        if (stale() != 0) return;
+        if (e.stale() != 0) return;
         const PartnerRecord self = load_partner(p, i);
         Vec3 f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
         double roll = 0.0;
-        for (int e = off(i); e < off(i + 1); ++e) {
-          const int j = part(e);
+        for (int k = e.off(i); k < e.off(i + 1); ++k) {
+          const int j = e.part(k);
           if (j < i) {  // the pair is evaluated from its owner row (lower index)
-            hist(e, 0) = hist(e, 1) = hist(e, 2) = 0.0;
+            e.hist(k, 0) = e.hist(k, 1) = e.hist(k, 2) = 0.0;
             continue;
           }
           PartnerRecord other;
           laws::ContactGeometry g;
           laws::ContactResponse r;
-          if (!evaluate_entry(p, self, j, hist, params, nm, e, dt, other, g, r)) continue;
-          const laws::PairParams& pp = params(self.material * nm + other.material);
+          if (!evaluate_entry(p, self, j, e.hist, e.params, e.nm, k, dt, other, g, r)) continue;
+          const laws::PairParams& pp = e.params(self.material * e.nm + other.material);
           f += r.force;
           t += r.torque;
           roll += r.rolling;

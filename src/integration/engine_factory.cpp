@@ -2,8 +2,11 @@
 // backend name into an execution space (core/backend.hpp `with_backend` over
 // the generated list of enabled backends). Simulation<Space> itself is
 // instantiated in the generated simulation_<backend>.cpp files.
+#include <cstdlib>
 #include <memory>
+#include <string>
 
+#include "core/error.hpp"
 #include "integration/simulation_engine.hpp"
 
 namespace tumble {
@@ -11,16 +14,29 @@ namespace {
 
 struct MakeEngine {
   const Model& model;
+  int pair_lanes;
   template <class Space>
   std::unique_ptr<Engine> operator()() const {
-    return std::make_unique<SimulationEngine<Space>>(model);
+    return std::make_unique<SimulationEngine<Space>>(model, pair_lanes);
   }
 };
+
+// TUMBLE_PAIR_LANES, the GPU contact kernel's lane count (a tuning knob for
+// `tumble bench`); 0 when unset. A bad value is refused, naming it.
+int pair_lanes_from_environment() {
+  const char* text = std::getenv("TUMBLE_PAIR_LANES");
+  if (!text) return 0;
+  char* end = nullptr;
+  const long lanes = std::strtol(text, &end, 10);
+  if (end == text || *end != '\0' || !valid_pair_lanes(lanes))
+    throw InputError(std::string("environment TUMBLE_PAIR_LANES='") + text + "': expected one of 1, 2, 4, 8, 16, 32");
+  return static_cast<int>(lanes);
+}
 
 }  // namespace
 
 std::unique_ptr<Engine> make_engine(const std::string& backend, const Model& model) {
-  return with_backend(backend, MakeEngine{model});
+  return with_backend(backend, MakeEngine{model, pair_lanes_from_environment()});
 }
 
 }  // namespace tumble

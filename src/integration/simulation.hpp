@@ -22,6 +22,9 @@
 
 namespace tumble {
 
+// Lane counts of the deterministic GPU contact kernel: 1, 2, 4, 8, 16, 32.
+inline bool valid_pair_lanes(long lanes) { return lanes >= 1 && lanes <= 32 && (lanes & (lanes - 1)) == 0; }
+
 template <class Space>
 class Simulation {
  public:
@@ -38,7 +41,8 @@ class Simulation {
   void set_max_launch_batch(int steps) { max_launch_batch_ = std::max(1, steps); }
   // Vector lanes that share a particle's list row in the deterministic
   // contact kernel (contacts/pair_forces.hpp): 1 on the CPU backends, 4 on
-  // a GPU unless TUMBLE_PAIR_LANES (1, 2, 4, 8, 16 or 32) says otherwise.
+  // a GPU by default (make_engine takes TUMBLE_PAIR_LANES from the
+  // environment); valid_pair_lanes says which counts are allowed.
   void set_pair_lanes(int lanes);
   int pair_lanes() const { return pair_lanes_; }
   double time() const { return time_; }

@@ -14,7 +14,10 @@ namespace tumble {
 template <class Space>
 class SimulationEngine final : public Engine {
  public:
-  explicit SimulationEngine(const Model& model) : sim_(model) {}
+  // pair_lanes: 0 keeps the backend's default (Simulation::set_pair_lanes).
+  SimulationEngine(const Model& model, int pair_lanes) : sim_(model) {
+    if (pair_lanes > 0) sim_.set_pair_lanes(pair_lanes);
+  }
 
   void run_steps(long count) override { sim_.run_steps(count); }
   double time() const override { return sim_.time(); }

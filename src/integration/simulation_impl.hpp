@@ -3,7 +3,6 @@
 #pragma once
 #include <algorithm>
 #include <climits>
-#include <cstdlib>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -142,7 +141,7 @@ void Simulation<Space>::upload_walls() {
 
 template <class Space>
 void Simulation<Space>::set_pair_lanes(int lanes) {
-  if (lanes < 1 || lanes > 32 || (lanes & (lanes - 1)) != 0)
+  if (!valid_pair_lanes(lanes))
     throw InputError("pair lanes: " + std::to_string(lanes) + " is not one of 1, 2, 4, 8, 16, 32");
   pair_lanes_ = lanes;
 }
@@ -153,13 +152,6 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
   if (model.dt <= 0.0) throw InputError("simulation: time step must be > 0");
   constexpr bool host = std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value;
   pair_lanes_ = host ? 1 : 4;
-  if (const char* env = std::getenv("TUMBLE_PAIR_LANES")) {
-    char* end = nullptr;
-    const long lanes = std::strtol(env, &end, 10);
-    if (end == env || *end != '\0' || lanes < 1 || lanes > 32)
-      throw InputError(std::string("environment TUMBLE_PAIR_LANES='") + env + "': expected one of 1, 2, 4, 8, 16, 32");
-    set_pair_lanes(static_cast<int>(lanes));
-  }
   const double r_max = upload_particles();
   list_.skin = model.skin > 0.0 ? model.skin : 0.4 * r_max;  // 0.2 diameters: measured best of 0.1, 0.2, 0.3 d
   cell_size_ = std::max(2.0 * r_max + list_.skin, 1e-12);

@@ -23,7 +23,11 @@ TimeStepLimits limits_from_times(double rayleigh, double hertz, const std::vecto
   l.rayleigh = rayleigh;
   l.hertz = hertz;
   l.restitution = std::numeric_limits<double>::infinity();
-  for (double c_n : damping)
+  // Contact classes and pairs often share a damping: each value is searched once.
+  std::vector<double> values(damping);
+  std::sort(values.begin(), values.end());
+  values.erase(std::unique(values.begin(), values.end()), values.end());
+  for (double c_n : values)
     if (c_n > 0.0) l.restitution = std::min(l.restitution, hertz / steps_for_restitution(c_n, restitution_tolerance, 30.0));
   l.recommended = std::min({0.1 * rayleigh, hertz / 30.0, l.restitution});
   l.unsafe = std::min(0.3 * rayleigh, hertz / 8.0);

@@ -41,8 +41,10 @@ TEMPLATE_LIST_TEST_CASE("batched launches give bitwise the run that checks the l
       CHECK(a.w == b.w);
       CHECK(a.force == b.force);
     } else {
-      // Atomic adds land in whatever order the threads reach them; the
-      // trajectories agree to rounding (600 steps of a small bed).
+      // Atomic adds land in whatever order the threads reach them, so only
+      // agreement to rounding can be asked. Measured on 2 OpenMP threads
+      // (2026-12-15): 0 m after these 659 steps; 1e-9 m (a millionth of
+      // the skin) is a margin for other interleavings.
       std::vector<int> row_of(b.n);
       for (int i = 0; i < b.n; ++i) row_of[b.id[i]] = i;
       double worst = 0;
@@ -75,6 +77,11 @@ TEMPLATE_LIST_TEST_CASE("pair lanes: the same forces to rounding, bitwise repeat
     worst = std::max(worst, std::fabs(a.force[k] - b.force[k]));
     scale = std::max(scale, std::fabs(a.force[k]));
   }
+  // A reordered sum differs by ulps per step, and differences grow in a
+  // granular flow (chaotic). Measured on the CPU backends (2026-12-15): 0,
+  // the host runs the lanes in order; 1e-6 of the largest force is a margin
+  // for the GPU's shuffle-tree order, not a derived bound. A lanes kernel
+  // that drops or repeats entries is off by whole contact forces.
   CHECK(worst <= 1e-6 * scale);
   CHECK_THROWS_AS(one.set_pair_lanes(3), InputError);
 }

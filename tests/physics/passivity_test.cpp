@@ -2,17 +2,20 @@
 //  - an elastic impact (e = 1, no tangential damping) of a slowly spinning
 //    sphere on a rigid plane never ends with more kinetic energy, in the
 //    tangential-plus-rotational part or in total, than it started with, for
-//    spins from 0.1 to 30 rad/s and materials from nylon to steel. The
-//    example that showed the old law's gain: aluminium, R = 0.1 m,
-//    v_n = 0.2 m/s, spin 0.175 rad/s ended with 3.4 % more
-//    tangential-plus-rotational energy;
+//    spins from 0.1 to 30 rad/s and materials from nylon to steel. Issue 10
+//    reported a 3.4 % gain of the old law for aluminium, R = 0.1 m,
+//    v_n = 0.2 m/s, spin 0.175 rad/s; in this set-up the old law lost
+//    energy too (0.763 of it left), so this test guards the property, and
+//    the plain-number test in tests/unit/contact_law_test.cpp is the one
+//    that fails without the rescale;
 //  - at every step of a damped (e = 0.5) oblique impact with spin, the
 //    tangential force never exceeds mu_s times the normal force the contact
 //    carries (the old law let it reach 887 N with the total normal force
 //    clipped to 0).
 // The plane is a rigid wall; the time step is a 4000th of the Hertz contact
-// time so that the integrator's own energy error (second order) stays below
-// 1e-7 of the part measured.
+// time. The bound 1e-7 is a margin for rounding and the integrator's second-
+// order error, far from what is measured: the tangential-plus-rotational
+// energy ends at 0.31 to 0.81 of its start (aluminium, docs/physics.md).
 #include <catch2/catch.hpp>
 #include <cmath>
 
