@@ -47,7 +47,7 @@ std::set<int> wall_materials_in_use(const CaseConfig& c) {
 
 laws::TimeStepLimits case_time_step_limits(const CaseConfig& c) {
   const double inf = std::numeric_limits<double>::infinity();
-  laws::TimeStepLimits out{inf, inf, inf, inf};
+  laws::TimeStepLimits out{inf, inf, inf, inf, inf};
   const auto walls = wall_materials_in_use(c);
   for (const UsedMaterial& u : particle_materials_in_use(c)) {
     const laws::Material& m = c.materials[static_cast<std::size_t>(u.index)].m;

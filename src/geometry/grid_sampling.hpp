@@ -42,19 +42,35 @@ TUMBLE_HD int grid_cell(double u, int n, double& t, bool& inside) {
   return i;
 }
 
-// The block of cells (block_cells cells per axis, `blocks` blocks per axis)
-// holding the cell that sample_grid interpolates in at p, or -1 when p is
-// outside the node box. Same cell arithmetic as sample_grid.
-TUMBLE_HD long long grid_block_of(const GridShape& g, int block_cells, const int blocks[3], Vec3 p) {
-  if (g.n[0] < 2 || g.n[1] < 2 || g.n[2] < 2 || !(g.spacing > 0.0) || block_cells < 1) return -1;
+// The cell of the node box that holds p (clamped to the box), the fractions
+// of p along its three edges and whether p was inside the box. Every reader
+// of a grid (sample_grid here, the device's narrow band in walls/grid_band)
+// goes through this and corner_weight, so that they agree bitwise.
+struct GridCell {
+  int i, j, k;
+  double tx, ty, tz;
+  bool inside;
+};
+
+TUMBLE_HD GridCell locate_cell(const GridShape& g, Vec3 p) {
+  GridCell c{0, 0, 0, 0.0, 0.0, 0.0, true};
   const double inv_h = 1.0 / g.spacing;
-  bool inside = true;
-  double t;
-  const int i = grid_cell((p.x - g.origin[0]) * inv_h, g.n[0], t, inside) / block_cells;
-  const int j = grid_cell((p.y - g.origin[1]) * inv_h, g.n[1], t, inside) / block_cells;
-  const int k = grid_cell((p.z - g.origin[2]) * inv_h, g.n[2], t, inside) / block_cells;
-  if (!inside) return -1;
-  return i + static_cast<long long>(blocks[0]) * (j + static_cast<long long>(blocks[1]) * k);
+  c.i = grid_cell((p.x - g.origin[0]) * inv_h, g.n[0], c.tx, c.inside);
+  c.j = grid_cell((p.y - g.origin[1]) * inv_h, g.n[1], c.ty, c.inside);
+  c.k = grid_cell((p.z - g.origin[2]) * inv_h, g.n[2], c.tz, c.inside);
+  return c;
+}
+
+// Trilinear weight of corner `corner` (bit 0: +x, bit 1: +y, bit 2: +z).
+TUMBLE_HD double corner_weight(const GridCell& c, int corner) {
+  const int di = corner & 1, dj = (corner >> 1) & 1, dk = (corner >> 2) & 1;
+  return (di ? c.tx : 1.0 - c.tx) * (dj ? c.ty : 1.0 - c.ty) * (dk ? c.tz : 1.0 - c.tz);
+}
+
+// False for a grid no sample can be taken from (fewer than 2 nodes on an
+// axis, or a spacing that is not positive).
+TUMBLE_HD bool grid_usable(const GridShape& g) {
+  return g.n[0] >= 2 && g.n[1] >= 2 && g.n[2] >= 2 && g.spacing > 0.0;
 }
 
 // Trilinear interpolation of phi. With grad (3 values per node, xyz
@@ -66,21 +82,17 @@ TUMBLE_HD long long grid_block_of(const GridShape& g, int block_cells, const int
 template <class T>
 TUMBLE_HD GridSample sample_grid(const GridShape& g, const T* phi, const T* grad, Vec3 p) {
   GridSample s{0.0, {0.0, 0.0, 0.0}, false};
-  if (g.n[0] < 2 || g.n[1] < 2 || g.n[2] < 2 || !(g.spacing > 0.0)) return s;
+  if (!grid_usable(g)) return s;
   const double inv_h = 1.0 / g.spacing;
-  bool inside = true;
-  double tx, ty, tz;
-  const int i = grid_cell((p.x - g.origin[0]) * inv_h, g.n[0], tx, inside);
-  const int j = grid_cell((p.y - g.origin[1]) * inv_h, g.n[1], ty, inside);
-  const int k = grid_cell((p.z - g.origin[2]) * inv_h, g.n[2], tz, inside);
-  s.inside = inside;
+  const GridCell cell = locate_cell(g, p);
+  const double tx = cell.tx, ty = cell.ty, tz = cell.tz;
+  s.inside = cell.inside;
 
   long long idx[8];
   double w[8];
   for (int c = 0; c < 8; ++c) {
-    const int di = c & 1, dj = (c >> 1) & 1, dk = (c >> 2) & 1;
-    idx[c] = grid_node_index(g, i + di, j + dj, k + dk);
-    w[c] = (di ? tx : 1.0 - tx) * (dj ? ty : 1.0 - ty) * (dk ? tz : 1.0 - tz);
+    idx[c] = grid_node_index(g, cell.i + (c & 1), cell.j + ((c >> 1) & 1), cell.k + ((c >> 2) & 1));
+    w[c] = corner_weight(cell, c);
   }
   for (int c = 0; c < 8; ++c) s.phi += w[c] * phi[idx[c]];
 

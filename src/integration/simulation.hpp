@@ -108,7 +108,7 @@ class Simulation {
 
   BodyMotion motion_at(double t) const;
   double upload_particles();
-  void upload_walls();
+  void upload_walls(double r_max);
   void rebuild(bool reorder);
   void compute_forces();
   void compute_forces_at(double t);

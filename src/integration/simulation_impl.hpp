@@ -93,50 +93,47 @@ double Simulation<Space>::upload_particles() {
   return r_max;
 }
 
-// The walls of the model: specs, the grids concatenated into one array each
-// for values and gradients (float), and their lower-bound blocks.
+// The walls of the model: specs, and the grids as narrow bands
+// (walls/grid_band.hpp) concatenated into one slot and one node array. The
+// band keeps every block a particle of radius up to r_max can touch a wall
+// from.
 template <class Space>
-void Simulation<Space>::upload_walls() {
+void Simulation<Space>::upload_walls(double r_max) {
   const int nwm = static_cast<int>(model_.wall_materials.size());
   walls_.count = static_cast<int>(model_.walls.size());
   walls_.specs = Kokkos::View<WallSpec*, Space>("tumble::Walls::specs", std::max(1, walls_.count));
-  std::size_t nodes = 0;
-  for (const auto& w : model_.walls) nodes += w.phi.size();
-  walls_.phi = Kokkos::View<float*, Space>("tumble::Walls::phi", std::max<std::size_t>(1, nodes));
-  walls_.grad = Kokkos::View<float*, Space>("tumble::Walls::grad", std::max<std::size_t>(1, 3 * nodes));
-  std::vector<float> bounds;
-  {
-    auto specs = Kokkos::create_mirror_view(walls_.specs);
-    auto phi = Kokkos::create_mirror_view(walls_.phi);
-    auto grad = Kokkos::create_mirror_view(walls_.grad);
-    std::size_t at = 0;
-    for (int k = 0; k < walls_.count; ++k) {
-      WallSpec s = model_.walls[k].spec;
-      if (s.material < 0 || s.material >= nwm) throw InputError("wall '" + model_.walls[k].name + "': unknown material");
-      if (s.kind == WallKind::grid) {
-        const auto& w = model_.walls[k];
-        if (w.grad.size() != 3 * w.phi.size()) throw InputError("wall '" + w.name + "': grid gradient size mismatch");
-        s.phi_offset = static_cast<long>(at);
-        s.grad_offset = static_cast<long>(3 * at);
-        s.block_cells = wall_block_cells;
-        s.bound_offset = static_cast<long>(bounds.size());
-        std::copy(w.phi.begin(), w.phi.end(), phi.data() + at);  // rounded to float here
-        std::copy(w.grad.begin(), w.grad.end(), grad.data() + 3 * at);
-        append_block_bounds(s.grid, phi.data() + at, s.blocks, bounds);
-        at += w.phi.size();
+  auto specs = Kokkos::create_mirror_view(walls_.specs);
+  std::vector<int> slots;
+  std::vector<BandNode> nodes;
+  for (int k = 0; k < walls_.count; ++k) {
+    WallSpec s = model_.walls[k].spec;
+    if (s.material < 0 || s.material >= nwm) throw InputError("wall '" + model_.walls[k].name + "': unknown material");
+    if (s.kind == WallKind::grid) {
+      const auto& w = model_.walls[k];
+      GridBand band;
+      try {
+        band = build_grid_band(s.grid, w.phi, w.grad, r_max);
+      } catch (const InputError& e) {
+        throw InputError("wall '" + w.name + "': " + e.what());
       }
-      specs(k) = s;
+      std::copy(band.blocks, band.blocks + 3, s.blocks);
+      s.slot_offset = static_cast<long>(slots.size());
+      const int first = static_cast<int>(nodes.size() / band_block_nodes);
+      for (int slot : band.slot) slots.push_back(slot >= 0 ? slot + first : slot);
+      nodes.insert(nodes.end(), band.nodes.begin(), band.nodes.end());
     }
-    Kokkos::deep_copy(walls_.specs, specs);
-    Kokkos::deep_copy(walls_.phi, phi);
-    Kokkos::deep_copy(walls_.grad, grad);
+    specs(k) = s;
   }
-  walls_.block_bound = Kokkos::View<float*, Space>("tumble::Walls::block_bound", std::max<std::size_t>(1, bounds.size()));
-  {
-    auto h = Kokkos::create_mirror_view(walls_.block_bound);
-    std::copy(bounds.begin(), bounds.end(), h.data());
-    Kokkos::deep_copy(walls_.block_bound, h);
-  }
+  Kokkos::deep_copy(walls_.specs, specs);
+  walls_.band_slot = Kokkos::View<int*, Space>("tumble::Walls::band_slot", std::max<std::size_t>(1, slots.size()));
+  walls_.band_nodes =
+      Kokkos::View<BandNode*, Space>("tumble::Walls::band_nodes", std::max<std::size_t>(1, nodes.size()));
+  auto hs = Kokkos::create_mirror_view(walls_.band_slot);
+  auto hn = Kokkos::create_mirror_view(walls_.band_nodes);
+  std::copy(slots.begin(), slots.end(), hs.data());
+  std::copy(nodes.begin(), nodes.end(), hn.data());
+  Kokkos::deep_copy(walls_.band_slot, hs);
+  Kokkos::deep_copy(walls_.band_nodes, hn);
 }
 
 template <class Space>
@@ -166,7 +163,7 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
   wall_contacts_.params = detail::pair_table<Space>("tumble::Walls::pair_table", model.particle_materials,
                                                     model.wall_materials, model, true);
 
-  upload_walls();
+  upload_walls(r_max);
   wall_contacts_.history =
       Kokkos::View<double* [3], Kokkos::LayoutRight, Space>("tumble::Walls::history",
                                                             std::max<std::size_t>(1, std::size_t(n) * walls_.count));
@@ -513,7 +510,7 @@ double Simulation<Space>::max_overlap() const {
 
 template <class Space>
 std::size_t Simulation<Space>::wall_grid_bytes() const {
-  return (walls_.phi.extent(0) + walls_.grad.extent(0) + walls_.block_bound.extent(0)) * sizeof(float);
+  return walls_.band_slot.extent(0) * sizeof(int) + walls_.band_nodes.extent(0) * sizeof(BandNode);
 }
 
 template <class Space>

@@ -12,11 +12,11 @@
 // id, so a re-ordering before the check cannot confuse it) for the host to
 // report (checked every few steps, not every step, to avoid a sync).
 //
-// Grid walls are skipped cheaply far from their surface: walls/walls.hpp
-// keeps, per block of cells, a lower bound of phi over the block, and a
-// particle whose block bound exceeds its radius can neither touch the wall
-// nor be behind it. The skip is exact: the full evaluation would have found
-// no overlap either, so results are bitwise those without it.
+// Grid walls are read from their narrow bands (walls/grid_band.hpp): a
+// particle in a block marked far can neither touch the wall nor be behind
+// it, and is skipped without reading a node; one in a block marked solid is
+// behind the wall. The skip is exact: the full grid would have given no
+// overlap either, so results are bitwise those of the full float grid.
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <algorithm>
@@ -69,8 +69,8 @@ template <class Space>
 struct WallContactSum {
   ParticleState<Space> p;
   Kokkos::View<WallSpec*, Space> specs;
-  Kokkos::View<float*, Space> phi_all, grad_all;
-  Kokkos::View<float*, Space> bound_all;
+  Kokkos::View<int*, Space> band_slot;
+  Kokkos::View<BandNode*, Space> band_nodes;
   Kokkos::View<double* [3], Kokkos::LayoutRight, Space> hist;
   Kokkos::View<laws::PairParams*, Space> params;
   Kokkos::View<long long, Space> escape;
@@ -80,7 +80,7 @@ struct WallContactSum {
 
   WallContactSum(const ParticleState<Space>& state, const WallSet<Space>& walls, const WallContacts<Space>& contacts,
                  const BodyMotion& motion, double step)
-      : p(state), specs(walls.specs), phi_all(walls.phi), grad_all(walls.grad), bound_all(walls.block_bound),
+      : p(state), specs(walls.specs), band_slot(walls.band_slot), band_nodes(walls.band_nodes),
         hist(contacts.history), params(contacts.params), escape(contacts.escape), body(motion), dt(step),
         nw(walls.count), nwm(contacts.wall_materials) {}
 
@@ -101,17 +101,20 @@ struct WallContactSum {
         phi = dot(xb - w.point, w.normal);
         grad = w.normal;
       } else {
-        const long block = geometry::grid_block_of(w.grid, w.block_cells, w.blocks, xb);
-        if (block >= 0 && static_cast<double>(bound_all(w.bound_offset + block)) > r) {
-          clear(i, k);  // far from this wall: no contact, and on its free side
-          continue;
-        }
-        const auto s = geometry::sample_grid(w.grid, phi_all.data() + w.phi_offset, grad_all.data() + w.grad_offset, xb);
-        if (!s.inside) {
-          if (w.containment) Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
+        const geometry::GridCell cell = geometry::locate_cell(w.grid, xb);
+        const int slot = cell.inside ? band_slot(w.slot_offset + band_block_of(w.blocks, cell)) : band_far;
+        if (!cell.inside || slot == band_solid) {
+          // Outside the node box (lost, if the grid contains), or behind the surface.
+          if (slot == band_solid || w.containment)
+            Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
           clear(i, k);
           continue;
         }
+        if (slot == band_far) {
+          clear(i, k);  // far from this wall: no contact, and on its free side
+          continue;
+        }
+        const auto s = sample_band_block(cell, band_nodes.data() + std::size_t(slot) * band_block_nodes);
         phi = s.phi;
         grad = s.gradient;
       }

@@ -16,11 +16,8 @@ struct WallSpec {
   Vec3 point{0, 0, 0};      // plane: a point on it
   Vec3 normal{0, 0, 1};     // plane: unit normal into the free side
   geometry::GridShape grid{};  // grid: node layout (body frame)
-  long phi_offset = 0;      // grid: first node in the concatenated phi array
-  long grad_offset = 0;     // grid: first node gradient (3 doubles per node)
-  int block_cells = 0;      // grid: cells per axis of a block of the lower-bound table (0: no table)
-  int blocks[3] = {0, 0, 0};  // grid: blocks per axis
-  long bound_offset = 0;    // grid: first block in the concatenated lower-bound array
+  int blocks[3] = {0, 0, 0};  // grid: band blocks per axis (walls/grid_band.hpp)
+  long slot_offset = 0;     // grid: first block slot in the concatenated slot array
 };
 
 // State of the rigid body motion at one instant.
