@@ -113,8 +113,9 @@ void write_time_series_csv(const std::string& path, const std::vector<MixingSamp
   io::write_file_atomically(path, format_time_series(samples));
 }
 
-std::vector<MixingSample> read_time_series_csv(const std::string& path) {
-  const CsvTable t = io::read_csv(path);
+namespace {
+
+std::vector<MixingSample> samples_of(const CsvTable& t) {
   t.require_columns(time_series_columns());
   std::vector<MixingSample> samples(t.rows.size());
   for (std::size_t row = 0; row < t.rows.size(); ++row) {
@@ -125,6 +126,14 @@ std::vector<MixingSample> read_time_series_csv(const std::string& path) {
       if (c.index) read_field(t, row, s.*(c.index->member), c.field, c.name);
   }
   return samples;
+}
+
+}  // namespace
+
+std::vector<MixingSample> read_time_series_csv(const std::string& path) { return samples_of(io::read_csv(path)); }
+
+std::vector<MixingSample> parse_time_series(const std::string& text, const std::string& label) {
+  return samples_of(io::parse_csv(text, label));
 }
 
 std::string format_rates(const IndexRates& rates) {

@@ -23,6 +23,9 @@ std::string format_time_series(const std::vector<MixingSample>& samples);
 void write_time_series_csv(const std::string& path, const std::vector<MixingSample>& samples);
 // Throws std::runtime_error naming the file, line and column on bad content.
 std::vector<MixingSample> read_time_series_csv(const std::string& path);
+// The same for the text of such a file (a checkpoint keeps it); `label`
+// names it in errors.
+std::vector<MixingSample> parse_time_series(const std::string& text, const std::string& label);
 
 // Rates file: header index,k,m0,rms_residual,points,ok,message and rows
 // full, axial, radial.

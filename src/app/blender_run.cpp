@@ -20,6 +20,7 @@
 #include "app/run_phase.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include <cstdio>
 #include "io/snapshots.hpp"
 
 namespace tumble::app {
@@ -62,10 +63,13 @@ class BlenderRun {
   int run() {
     InterruptGuard guard;
     if (o_.resume || !o_.settled_from.empty()) continue_from_checkpoint();
+    // A run that colours its bed now takes the revolution-0 sample; one
+    // resumed while rotating has it in its time series already.
+    const bool rotation_begins = phase_ != Phase::rotating;
     if (phase_ == Phase::settling) settle();
     if (phase_ == Phase::settled) colour_bed();
-    start_rotation();
-    rotate();
+    start_rotation(rotation_begins);
+    rotate(rotation_begins);
     if (events_.end() < b_.revolutions) {
       std::cout << "tumble: stopped after " << events_.end() << " revolutions as asked; continue with --resume\n";
       return 0;
@@ -90,6 +94,7 @@ class BlenderRun {
 
   void save(const std::string& path) {
     progress_.phase = phase_name(phase_);
+    progress_.mixing_csv = analysis::format_time_series(samples_);
     write_checkpoint(path, engine_.checkpoint(), progress_);
     last_checkpoint_ = path + " (t = " + format_number("%.6g", engine_.time()) + " s)";
   }
@@ -110,28 +115,66 @@ class BlenderRun {
   double revolutions() const { return rotation_.angle_at(engine_.time()) / (2.0 * M_PI); }
 
   void continue_from_checkpoint();
+  void restore_samples(const std::string& from, const RunProgress& saved, double time);
   void settle();
   void colour_bed();
-  void start_rotation();
-  void rotate();
+  void start_rotation(bool rotation_begins);
+  void rotate(bool rotation_begins);
   void step_to(double target);
   void observe(double n_rev, bool force_all);
   int finish();
 };
 
+// The file --resume continues from: the run's checkpoint, or its settled
+// bed when that is later (a run killed after settling and before its first
+// rotation checkpoint) or the only one there.
+std::string resume_source(const RunPaths& paths) {
+  const bool have_checkpoint = file_exists(paths.checkpoint()), have_settled = file_exists(paths.settled());
+  if (!have_settled) return paths.checkpoint();
+  if (!have_checkpoint) return paths.settled();
+  RunProgress ignored;
+  const double t_checkpoint = read_checkpoint(paths.checkpoint(), ignored).time;
+  const double t_settled = read_checkpoint(paths.settled(), ignored).time;
+  return t_settled > t_checkpoint ? paths.settled() : paths.checkpoint();
+}
+
 // --resume continues the run's own checkpoint (and its mixing samples);
 // --from-settled starts a new run from another run's settled bed.
 void BlenderRun::continue_from_checkpoint() {
   RunProgress saved;
-  const std::string from = o_.resume ? paths_.checkpoint() : o_.settled_from;
+  const std::string from = o_.resume ? resume_source(paths_) : o_.settled_from;
   const SimulationCheckpoint cp = read_checkpoint(from, saved);
-  engine_.restore(cp);
   phase_ = parse_phase(saved.phase, from);
+  if (!o_.resume && phase_ != Phase::settled)
+    throw InputError("--from-settled: " + from + " holds a '" + saved.phase +
+                     "' state, not a settled bed; give the settled.h5 of a run that finished settling");
+  engine_.restore(cp);
   progress_.rotation_start = saved.rotation_start;
   last_checkpoint_ = from;
-  if (o_.resume && file_exists(paths_.mixing())) samples_ = analysis::read_time_series_csv(paths_.mixing());
+  if (o_.resume) restore_samples(from, saved, cp.time);
   if (!o_.quiet)
     std::cerr << "tumble: continuing from " << from << " (t = " << engine_.time() << " s, phase " << saved.phase << ")\n";
+}
+
+// The time series as it stood at the checkpoint, written back to mixing.csv
+// byte for byte: samples a killed run took after its checkpoint are taken
+// again, never twice. Checkpoints from before the series was kept in them:
+// the samples of mixing.csv up to the checkpoint's time.
+void BlenderRun::restore_samples(const std::string& from, const RunProgress& saved, double time) {
+  samples_.clear();
+  if (phase_ != Phase::rotating) {
+    std::remove(paths_.mixing().c_str());  // rewritten from revolution 0
+    return;
+  }
+  if (saved.has_mixing) {
+    samples_ = analysis::parse_time_series(saved.mixing_csv, from + " (attribute mixing_csv)");
+    io::write_file_atomically(paths_.mixing(), saved.mixing_csv);
+    return;
+  }
+  if (!file_exists(paths_.mixing())) return;
+  for (const analysis::MixingSample& s : analysis::read_time_series_csv(paths_.mixing()))
+    if (s.time_s <= time) samples_.push_back(s);
+  analysis::write_time_series_csv(paths_.mixing(), samples_);
 }
 
 // Settles with the vessel at rest until the bed is quiet (mean kinetic
@@ -174,33 +217,45 @@ void BlenderRun::colour_bed() {
 
 // Turns the body from rotation_start on, and opens the picture folder and
 // the snapshot series (continued on --resume from the checkpoint's step).
-void BlenderRun::start_rotation() {
+void BlenderRun::start_rotation(bool rotation_begins) {
   rotation_ = world_.model.rotation;
   rotation_.enabled = true;
   rotation_.start_time = progress_.rotation_start;
   engine_.set_rotation(rotation_);
   make_directories(paths_.pictures());
-  if (o_.resume) snapshots_.emplace(io::SnapshotSeries::reopen(paths_.snapshots(), "particles", engine_.step_count()));
-  else snapshots_.emplace(paths_.snapshots());
+  if (o_.resume && !rotation_begins) {
+    snapshots_.emplace(io::SnapshotSeries::reopen(paths_.snapshots(), "particles", engine_.step_count()));
+    return;
+  }
+  // The rotation begins in this invocation: frames an earlier attempt wrote
+  // after the same bed was settled are written again from revolution 0.
+  if (o_.resume) io::SnapshotSeries::remove(paths_.snapshots(), "particles");
+  snapshots_.emplace(paths_.snapshots());
 }
 
-// Steps from event to event until the end, observing and checkpointing at each.
-void BlenderRun::rotate() {
-  if (!o_.resume) observe(0.0, true);
+// Steps from event to event until the end, observing and checkpointing at
+// each. An interrupt (Ctrl-C, SIGTERM) is honoured after the event the
+// steps reached has been observed and checkpointed, so a resumed run takes
+// every sample and frame the uninterrupted run takes.
+void BlenderRun::rotate(bool rotation_begins) {
+  if (rotation_begins) observe(0.0, true);
   Progress progress(b_.revolutions, "revolutions");
   const auto wall_start = std::chrono::steady_clock::now();
   const long steps_start = engine_.step_count();
   while (!events_.finished(revolutions())) {
     const double target = events_.next_after(revolutions());
     step_to(target);
+    const bool reached = revolutions() >= target - 1e-9;
+    if (reached) {
+      checked();
+      observe(target, false);
+      if (events_.checkpoint_due(target) || interrupted()) save(paths_.checkpoint());
+    }
     if (interrupted()) {
-      save(paths_.checkpoint());
+      if (!reached) save(paths_.checkpoint());
       throw RunAborted("interrupted at " + format_number("%.4g", revolutions()) + " revolutions; checkpoint " +
                        paths_.checkpoint() + " written; continue with --resume");
     }
-    checked();
-    observe(target, false);
-    if (events_.checkpoint_due(target)) save(paths_.checkpoint());
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
     const double rate = seconds > 0 ? double(engine_.step_count() - steps_start) * engine_.particle_count() / seconds : 0.0;
     if (!o_.quiet) progress.update(target, format_number("%.3g particle-steps/s", rate));
@@ -208,15 +263,18 @@ void BlenderRun::rotate() {
   progress.finish();
 }
 
-// Steps until the body has turned to `target`. The chunk is the whole way at
-// the current speed (at least 5 % of full speed, for the ramp from rest), at
-// most 2000 steps, so the last step lands on or just past the target and one
-// step beyond is never taken.
+// Steps until the body has turned to `target`: as many steps as reach the
+// time the rotation schedule turns it there (RotationSchedule::
+// time_at_angle, exact through the ramp), so the last step lands on the
+// target or less than one step past it, and the sample there is labelled
+// with the revolution it was taken at. At most 2000 steps per call, so an
+// interrupt is seen soon.
 void BlenderRun::step_to(double target) {
+  const double t_target = rotation_.time_at_angle(2.0 * M_PI * target);
   while (revolutions() < target - 1e-9) {
-    const double speed = std::max(engine_.body_motion().omega, 0.05 * rotation_.omega) / (2.0 * M_PI);
-    const long steps = std::max(1L, static_cast<long>(std::floor((target - revolutions()) / (speed * engine_.dt()))));
-    step(std::min(steps, 2000L));
+    const double left = std::ceil((t_target - engine_.time()) / engine_.dt() - 1e-6);
+    const long steps = left >= 1.0 ? static_cast<long>(std::min(left, 2000.0)) : 1L;
+    step(steps);
     if (interrupted()) break;
   }
 }

@@ -21,12 +21,26 @@ void write_checkpoint(const std::string& path, const SimulationCheckpoint& c, co
   b.string_attributes["phase"] = progress.phase;
   b.string_attributes["case"] = progress.case_text;
   b.string_attributes["backend"] = progress.backend;
+  b.string_attributes["mixing_csv"] = progress.mixing_csv;
   b.string_attributes["format"] = "tumble checkpoint 1";
-  io::write_bundle(path, b);
+  // A Fletcher-32 checksum per chunk of every dataset: a flipped bit or a
+  // torn chunk makes the read fail instead of restoring wrong numbers.
+  io::BundleWriteOptions options;
+  options.checksum = true;
+  io::write_bundle(path, b, options);
 }
 
 SimulationCheckpoint read_checkpoint(const std::string& path, RunProgress& progress) {
-  const io::ArrayBundle b = io::read_bundle(path, "checkpoint");
+  io::ArrayBundle b;
+  try {
+    b = io::read_bundle(path, "checkpoint");
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::exception& e) {
+    // HDF5 and checksum failures: the file is damaged, which is the user's
+    // to know about (exit 2), not an internal error.
+    throw InputError(std::string(e.what()) + " (" + path + " is damaged or not a tumble checkpoint)");
+  }
   SimulationCheckpoint c;
   const std::int64_t n = b.int64_attribute("n");
   if (n < 0 || n > std::int64_t(1) << 31)
@@ -42,6 +56,9 @@ SimulationCheckpoint read_checkpoint(const std::string& path, RunProgress& progr
   progress.rotation_start = b.double_attribute("rotation_start");
   progress.case_text = b.string_attribute("case");
   progress.backend = b.string_attribute("backend");
+  const auto mixing = b.string_attributes.find("mixing_csv");
+  progress.has_mixing = mixing != b.string_attributes.end();
+  progress.mixing_csv = progress.has_mixing ? mixing->second : std::string();
   return c;
 }
 

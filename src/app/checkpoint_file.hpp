@@ -14,6 +14,12 @@ struct RunProgress {
   double rotation_start = 0;   // s, absolute simulation time
   std::string case_text;       // the resolved case the run was started with
   std::string backend;
+  // The mixing time series up to the checkpoint, as the text of mixing.csv
+  // then, so that a resumed run rewrites that file byte for byte and takes
+  // no sample twice. Absent (has_mixing false) in checkpoints written
+  // before 2026-12-15.
+  std::string mixing_csv;
+  bool has_mixing = false;
 };
 
 void write_checkpoint(const std::string& path, const SimulationCheckpoint& c, const RunProgress& progress);

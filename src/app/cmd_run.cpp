@@ -9,6 +9,7 @@
 #include "app/blender_setup.hpp"
 #include "app/commands.hpp"
 #include "app/explicit_run.hpp"
+#include "app/interrupt.hpp"
 #include "app/run_directory.hpp"
 #include "app/run_options.hpp"
 #include "config/case_diff.hpp"
@@ -63,6 +64,10 @@ RunOptions run_options;
 int run_case(const RunOptions& o, const std::string& backend) {
   // Read and validate everything (case, geometry, filling, time step) before
   // the run directory is touched.
+  // SIGINT and SIGTERM only raise a flag from here on: during the set-up
+  // the run stops before its directory is made; later, the run loops stop
+  // at a clean point with a checkpoint (app/blender_run, app/explicit_run).
+  const InterruptGuard guard;
   PreparedRun run;
   const std::string dir = o.out_dir.empty() ? default_run_directory(o.case_path) : o.out_dir;
   run.config = config::read_case(o.case_path, o.overrides);
@@ -73,7 +78,10 @@ int run_case(const RunOptions& o, const std::string& backend) {
   if (c.blender) run.world = make_blender_world(c, run.log);
   else run.explicit_model = config::build_explicit_model(c);
   if (const std::string w = config::case_time_step_warning(c); !w.empty()) std::cerr << "warning: " << w << "\n";
+  if (interrupted()) throw RunAborted("interrupted during the set-up; nothing was written");
   const RunPaths paths = prepare_run_directory(dir, o.resume);
+  const RunLock lock(paths.dir);
+  if (o.resume) remove_stale_temporaries(paths.dir);
   if (!o.resume) io::write_file_atomically(paths.case_copy(), c.text);
   return run_prepared(o, backend, run, paths);
 }

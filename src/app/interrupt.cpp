@@ -1,4 +1,4 @@
-// app/interrupt: the SIGINT flag (see the header).
+// app/interrupt: the SIGINT / SIGTERM flag (see the header).
 #include "app/interrupt.hpp"
 
 #include <atomic>
@@ -13,8 +13,12 @@ extern "C" void on_interrupt(int) { interrupt_flag = true; }
 
 }  // namespace
 
-InterruptGuard::InterruptGuard() : previous_(std::signal(SIGINT, on_interrupt)) {}
-InterruptGuard::~InterruptGuard() { std::signal(SIGINT, previous_); }
+InterruptGuard::InterruptGuard()
+    : previous_interrupt_(std::signal(SIGINT, on_interrupt)), previous_terminate_(std::signal(SIGTERM, on_interrupt)) {}
+InterruptGuard::~InterruptGuard() {
+  std::signal(SIGINT, previous_interrupt_);
+  std::signal(SIGTERM, previous_terminate_);
+}
 
 bool interrupted() { return interrupt_flag; }
 

@@ -1,4 +1,5 @@
-// app/interrupt: Ctrl-C during a run. The handler only raises a flag; the run
+// app/interrupt: Ctrl-C (SIGINT) or SIGTERM (kill, a batch scheduler's
+// time limit, a container stop) during a run. The handler only raises a flag; the run
 // loops look at it between step chunks and stop cleanly (final state or
 // checkpoint written), which a signal handler itself could not do safely.
 #pragma once
@@ -6,7 +7,8 @@
 
 namespace tumble::app {
 
-// Installs the handler for its lifetime and restores the previous one after.
+// Installs the handler for SIGINT and SIGTERM for its lifetime and restores
+// the previous ones after.
 class InterruptGuard {
  public:
   InterruptGuard();
@@ -15,10 +17,11 @@ class InterruptGuard {
   InterruptGuard& operator=(const InterruptGuard&) = delete;
 
  private:
-  void (*previous_)(int);
+  void (*previous_interrupt_)(int);
+  void (*previous_terminate_)(int);
 };
 
-// True once SIGINT arrived while a guard was installed.
+// True once SIGINT or SIGTERM arrived while a guard was installed.
 bool interrupted();
 
 // printf-style formatting of one number, for the run messages.

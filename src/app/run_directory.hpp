@@ -1,6 +1,6 @@
 // app/run_directory: where a run's files go. A new run never writes into an
 // existing non-empty directory (a user's earlier results are never touched);
-// --resume requires the directory and its checkpoint.
+// --resume requires the directory and its checkpoint (or settled bed).
 #pragma once
 #include <string>
 
@@ -20,8 +20,29 @@ struct RunPaths {
 };
 
 // Throws InputError when a new run would write into an existing non-empty
-// directory, or a resumed run finds no checkpoint.
+// directory, or a resumed run finds neither its checkpoint nor its settled
+// bed.
 RunPaths prepare_run_directory(const std::string& dir, bool resume);
+
+// An exclusive lock on a run directory (flock on DIR/.lock), held while the
+// object lives and released by the system when the process ends however it
+// ends: two tumble processes never write into one run directory. Throws
+// InputError naming the directory when another process holds it.
+class RunLock {
+ public:
+  explicit RunLock(const std::string& dir);
+  ~RunLock();
+  RunLock(const RunLock&) = delete;
+  RunLock& operator=(const RunLock&) = delete;
+
+ private:
+  int fd_ = -1;
+};
+
+// Removes the temporary files (NAME.tmp-PID, io/atomic_file) that a killed
+// process left in a run directory and its sub-folders. Call with the
+// directory's RunLock held: then no live process is writing them.
+void remove_stale_temporaries(const std::string& dir);
 
 bool file_exists(const std::string& path);
 void make_directories(const std::string& path);

@@ -198,7 +198,10 @@ CsvTable read_csv(const std::string& path, const CsvReadOptions& options) {
   if (!in) throw std::runtime_error(path + ": cannot open");
   const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   if (in.bad()) throw std::runtime_error(path + ": read failed");
+  return parse_csv(text, path, options);
+}
 
+CsvTable parse_csv(const std::string& text, const std::string& path, const CsvReadOptions& options) {
   CsvTable table;
   table.path = path;
   bool have_header = false;

@@ -57,5 +57,7 @@ struct CsvReadOptions {
 // has no header, a duplicate or empty column name, an unterminated quote or
 // a row whose field count differs from the header's.
 CsvTable read_csv(const std::string& path, const CsvReadOptions& options = {});
+// The same for text already in memory; `label` stands for the path in errors.
+CsvTable parse_csv(const std::string& text, const std::string& label, const CsvReadOptions& options = {});
 
 }  // namespace tumble::io
