@@ -8,6 +8,7 @@
 #include "analysis/plots.hpp"
 #include "analysis/time_series.hpp"
 #include "app/blender_setup.hpp"
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "app/run_directory.hpp"
 #include "config/case_file.hpp"
@@ -60,8 +61,8 @@ int run_analyze() {
 Command register_analyze(CLI::App& app) {
   auto* cmd = app.add_subcommand("analyze", "recompute mixing indices of a run from its snapshots");
   cmd->add_option("run_dir", analyze_options.run_dir, "run directory")->required()->check(CLI::ExistingDirectory);
-  cmd->add_option("--cell-size", analyze_options.cell_size, "sampling cell size, m (default: the case's)")->check(CLI::PositiveNumber);
-  cmd->add_option("--min-particles", analyze_options.min_particles, "cells with fewer particles are skipped")->check(CLI::PositiveNumber);
+  cmd->add_option("--cell-size", analyze_options.cell_size, "sampling cell size, m (default: the case's)")->check(positive_number());
+  cmd->add_option("--min-particles", analyze_options.min_particles, "cells with fewer particles are skipped")->check(positive_number());
   return {cmd, [](const CommonOptions&) { return run_analyze(); }};
 }
 

@@ -23,6 +23,7 @@
 #include <sstream>
 
 #include "app/blender_setup.hpp"
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "config/case_file.hpp"
 #include "core/error.hpp"
@@ -225,10 +226,10 @@ Command register_bench(CLI::App& app) {
       ->delimiter(',');
   cmd->add_option("--diameter", o.diameters, "bead diameters to time, m (comma-separated)")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--particles", o.particles, "particle counts to time (comma-separated)")
       ->delimiter(',')
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   cmd->add_option("--set", o.overrides, "override a case value, e.g. --set simulation.accumulation=\"atomic\"");
   cmd->add_option("--settle", o.settle, "seconds of settling before the rotation starts (default 0.4)");
   cmd->add_option("--steps", o.steps, "timed steps per backend (default 2000)");

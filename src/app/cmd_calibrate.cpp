@@ -3,6 +3,7 @@
 // c_n for a measured restitution or see what a c_n means.
 #include <cstdio>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "laws/restitution.hpp"
 
@@ -17,7 +18,7 @@ struct CalibrateOptions {
 Command register_calibrate(CLI::App& app) {
   auto* cmd = app.add_subcommand("calibrate", "restitution coefficient <-> damping coefficient c_n of the contact law");
   cmd->add_option("--restitution", calibrate_options.restitution, "print c_n for this e")->check(CLI::Range(0.01, 1.0));
-  cmd->add_option("--damping", calibrate_options.damping, "print e for this c_n")->check(CLI::NonNegativeNumber);
+  cmd->add_option("--damping", calibrate_options.damping, "print e for this c_n")->check(non_negative_number());
   return {cmd, [](const CommonOptions&) {
             const auto& o = calibrate_options;
             if (o.restitution >= 0) {

@@ -14,6 +14,8 @@
 #include "app/commands.hpp"
 #include "app/run_directory.hpp"
 #include "app/run_options.hpp"
+#include "config/case_diff.hpp"
+#include "config/case_file.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 
@@ -68,12 +70,27 @@ RunOptions combination_run(const SweepOptions& o, const std::vector<Axis>& axes,
   return run;
 }
 
+// The finished run of a point must have run what the point asks for now.
+void check_finished_point(const RunPaths& paths, const std::string& name, const config::CaseConfig& now) {
+  if (!file_exists(paths.case_copy()))
+    throw InputError("tumble sweep: point " + name + " is marked finished but " + paths.case_copy() +
+                     " is missing; move " + paths.dir + " away to run it again");
+  const std::string changed = config::case_differences(config::read_case(paths.case_copy()).text, now.text);
+  if (!changed.empty())
+    throw InputError("tumble sweep: point " + name + " finished earlier with a different case (" + changed +
+                     "); nothing was run. Give a new --out for the changed sweep, or move " + paths.dir +
+                     " away to run that point again");
+}
+
 // Skips a finished run, resumes a checkpointed one, sets an incomplete one
-// aside and starts it again.
-void run_or_resume(RunOptions run, const std::string& name, const std::string& backend) {
+// aside and starts it again. A finished run is skipped only if it ran the
+// case this point would run now (`now`, resolved); otherwise the sweep
+// stops with what differs, before anything is run or overwritten.
+void run_or_resume(RunOptions run, const std::string& name, const config::CaseConfig& now, const std::string& backend) {
   const RunPaths paths{run.out_dir};
   if (file_exists(paths.done_marker())) {
-    std::fprintf(stderr, "tumble sweep: %s finished earlier, skipped\n", name.c_str());
+    check_finished_point(paths, name, now);
+    std::fprintf(stderr, "tumble sweep: %s finished earlier, skipped (same case)\n", name.c_str());
     return;
   }
   if (file_exists(paths.checkpoint())) {
@@ -141,15 +158,31 @@ int run_sweep(const CommonOptions& common) {
   for (const auto& v : o.vary) axes.push_back(parse_vary(v));
   if (axes.empty()) throw InputError("tumble sweep: give at least one --vary key=v1,v2,...");
   const std::string root = o.out_dir.empty() ? default_run_directory(o.case_path) + "-sweep" : o.out_dir;
-  make_directories(root);
 
+  // Every point's case is read and checked before the first run starts,
+  // and every finished point is compared with what it would run now: a bad
+  // value or a changed sweep is reported at once, not after hours of runs.
   std::vector<std::size_t> index(axes.size(), 0);
+  std::vector<config::CaseConfig> cases;
+  do {
+    std::string name;
+    const RunOptions run = combination_run(o, axes, index, root, name);
+    try {
+      cases.push_back(config::read_case(run.case_path, run.overrides));
+    } catch (const InputError& e) {
+      throw InputError("tumble sweep: point " + name + ": " + e.what() + "; nothing was run");
+    }
+    if (file_exists(RunPaths{run.out_dir}.done_marker())) check_finished_point(RunPaths{run.out_dir}, name, cases.back());
+  } while (next_combination(index, axes));
+
+  make_directories(root);
   SweepSummary summary(axes);
+  std::size_t point = 0;
   do {
     ++summary.total;
     std::string name;
     const RunOptions run = combination_run(o, axes, index, root, name);
-    run_or_resume(run, name, common.backend);
+    run_or_resume(run, name, cases[point++], common.backend);
     if (file_exists(RunPaths{run.out_dir}.rates())) summary.add(axes, index, run.out_dir);
   } while (next_combination(index, axes));
   summary.write(root, axes);

@@ -6,6 +6,7 @@
 #include <Kokkos_Core.hpp>
 #include <iostream>
 
+#include "app/cli_checks.hpp"
 #include "app/commands.hpp"
 #include "core/backend.hpp"
 #include "core/error.hpp"
@@ -16,7 +17,7 @@ int main(int argc, char** argv) {
   tumble::app::CommonOptions common;
   common.backend = tumble::default_backend();
   app.add_option("--backend", common.backend, "Kokkos backend: cuda, openmp or serial (must be enabled in this build)");
-  app.add_option("--threads", common.threads, "host threads for the OpenMP backend (default: all cores)")->check(CLI::PositiveNumber);
+  app.add_option("--threads", common.threads, "host threads for the OpenMP backend (default: all cores)")->check(tumble::app::thread_count());
 
   auto* info = app.add_subcommand("info", "version, Kokkos configuration, backends, devices, threads");
   tumble::app::register_commands(app, common);

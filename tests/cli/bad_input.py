@@ -135,4 +135,11 @@ T.check(after == before, f"run into a non-empty --out: every file byte-identical
 rc, out, err = ctx.run(["run", base_path, "--out", existing, "--resume", "--quiet"])
 T.check(rc == 2, f"--resume of an explicit case: exit code {rc} is 2")
 T.check(T.tree_hashes(existing) == before, "--resume of an explicit case: the directory is untouched")
+# Thread counts the machine cannot run, and a bad number: one line each,
+# no 309-digit bound (CLI11's own range check printed one).
+for threads, says in (("0", "at least 1"), ("100000", "hardware threads"), ("two", "not a number")):
+    rc, out, err = ctx.run(["run", base_path, "--out", ctx.path("threads-" + threads)], global_args=["--threads", threads])
+    T.check(rc != 0 and says in err and len(err) < 300, f"--threads {threads}: refused, saying {says!r} ({err.strip()!r})")
+    T.check(not os.path.exists(ctx.path("threads-" + threads)), f"--threads {threads}: nothing written")
+
 T.finish()

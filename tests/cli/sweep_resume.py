@@ -15,6 +15,10 @@ same command, and a finished sweep is not run again.
    directory; stdout says 2 of 2; rates.png is a PNG when gnuplot exists.
 3. The same command again: stderr says both were skipped, nothing in the run
    directories changes (sha256 of every file), summary.csv is the same.
+4. The same command with a changed setting (--set fill.seed=2):
+   refused (exit 2, what differs), the finished runs untouched.
+5. A bad value at the second point: exit 2 before the first point runs, no
+   sweep directory made.
 """
 import os
 import shutil
@@ -80,4 +84,20 @@ for name in names:
     T.check(f"tumble sweep: {name} finished earlier, skipped" in err, f"third sweep: stderr says {name} was skipped")
     T.check(T.tree_hashes(os.path.join(sweep, name)) == before[name], f"third sweep: {name} untouched")
 T.check(open(os.path.join(sweep, "summary.csv")).read() == summary_text, "third sweep: summary.csv unchanged")
+
+# 4. the same sweep with a changed setting (the packing seed): the finished points ran another
+# case, so it is refused before anything runs (not skipped with old results)
+rc, out, err = ctx.run(command + ["--set", "fill.seed=2"])
+T.check(rc == 2 and "finished earlier with a different case" in err and "seed" in err,
+        f"changed sweep: refused with exit 2 and what differs (rc {rc})")
+for name in names:
+    T.check(T.tree_hashes(os.path.join(sweep, name)) == before[name], f"changed sweep: {name} untouched")
+
+# 5. a bad value at the second point is found before the first point runs
+bad = ctx.path("bad-sweep")
+rc, out, err = ctx.run(["sweep", T.TINY_BLENDER, "--vary", "baffle.blade_length=0.12,-0.2", "--out", bad,
+                        *ctx.blender_args()])
+T.check(rc == 2 and "blade_length" in err and "nothing was run" in err,
+        f"bad value at the second point: exit 2 naming the key (rc {rc})")
+T.check(not os.path.exists(bad), "bad value at the second point: no sweep directory made")
 T.finish()

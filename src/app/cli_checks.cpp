@@ -1,0 +1,66 @@
+// app/cli_checks: see the header.
+#include "app/cli_checks.hpp"
+
+#include <cmath>
+#include <string>
+#include <thread>
+
+namespace tumble::app {
+namespace {
+
+// The value as a finite number, or an error text naming it.
+bool parse_number(const std::string& text, double& value, std::string& error) {
+  std::size_t used = 0;
+  try {
+    value = std::stod(text, &used);
+  } catch (const std::exception&) {
+    used = 0;
+  }
+  if (used != text.size() || used == 0 || !std::isfinite(value)) {
+    error = "'" + text + "' is not a number";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+CLI::Validator positive_number() {
+  return CLI::Validator(
+      [](std::string& text) {
+        double v;
+        std::string error;
+        if (!parse_number(text, v, error)) return error;
+        return v > 0 ? std::string() : text + " is not a positive number";
+      },
+      "POSITIVE");
+}
+
+CLI::Validator non_negative_number() {
+  return CLI::Validator(
+      [](std::string& text) {
+        double v;
+        std::string error;
+        if (!parse_number(text, v, error)) return error;
+        return v >= 0 ? std::string() : text + " is negative";
+      },
+      "NON-NEGATIVE");
+}
+
+CLI::Validator thread_count() {
+  return CLI::Validator(
+      [](std::string& text) {
+        double v;
+        std::string error;
+        if (!parse_number(text, v, error)) return error;
+        const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
+        if (v < 1 || v != std::floor(v)) return text + " is not a whole number of at least 1";
+        if (v > hardware)
+          return text + ": this machine runs " + std::to_string(hardware) + " hardware threads; give at most " +
+                 std::to_string(hardware);
+        return std::string();
+      },
+      "1..HARDWARE-THREADS");
+}
+
+}  // namespace tumble::app
