@@ -3,10 +3,12 @@
 #include "app/blender_setup.hpp"
 
 #include <algorithm>
+#include <cstdio>
 #include <cmath>
 #include <numeric>
 #include <random>
 
+#include "app/memory_check.hpp"
 #include "config/model_builder.hpp"
 #include "core/error.hpp"
 #include "geometry/baffle.hpp"
@@ -31,11 +33,32 @@ Vec3 rotation_axis(const config::BlenderConfig& b) {
   return Vec3{std::cos(a), std::sin(a), 0.0};
 }
 
+std::string format_mm(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.4g mm", metres * 1e3);
+  return text;
+}
+
+// Host bytes of a grid over `region` grown by `margin` (as voxelise lays
+// it out): phi and its gradient in double, 32 bytes per node.
+double grid_host_bytes(const geometry::BoundingBox& region, double h, double margin) {
+  double nodes = 1.0;
+  for (int a = 0; a < 3; ++a) nodes *= std::ceil((region.hi[a] - region.lo[a] + 2.0 * margin) / h) + 2.0;
+  return 32.0 * nodes;
+}
+
 }  // namespace
 
 VesselGrids make_vessel_grids(const config::CaseConfig& c) {
   const auto& b = *c.blender;
   const double h = grid_spacing(c);
+  {
+    double bytes = grid_host_bytes(geometry::tote_bounds(b.tote), h, 5 * h);
+    if (b.baffle_enabled)
+      bytes += grid_host_bytes(geometry::baffle_bounds(b.baffle), h, 2.0 * b.diameter * (1.0 + b.polydispersity) + 3 * h);
+    require_memory(bytes, c.sources("grid.spacing") + ": the signed-distance grids at " + format_mm(h),
+                   "use a coarser grid.spacing");
+  }
   VesselGrids out;
   // The tote walls and the baffle are separate walls, each with its own
   // contact: a particle in the gap between a blade end and a wall touches both.
@@ -93,8 +116,8 @@ struct Site {
 
 // Simple-cubic lattice sites in the free volume, lowest first (z outermost),
 // each at least 0.55 of the largest diameter (plus 2 % of the mean) from the
-// vessel and the baffle.
-std::vector<Site> lattice_sites(const config::BlenderConfig& b, const VesselGrids& grids) {
+// vessel and the baffle; the lowest `wanted` of them (fewer if fewer fit).
+std::vector<Site> lattice_sites(const config::BlenderConfig& b, const VesselGrids& grids, long wanted) {
   const double d = b.diameter, d_max = d * (1.0 + b.polydispersity);
   const double pitch = 1.08 * d_max;
   const geometry::BoundingBox box = geometry::tote_bounds(b.tote);
@@ -110,6 +133,7 @@ std::vector<Site> lattice_sites(const config::BlenderConfig& b, const VesselGrid
           if (sb.inside && sb.phi < 0.55 * d_max + 0.02 * d) continue;
         }
         sites.push_back({x, y, z});
+        if (static_cast<long>(sites.size()) >= wanted) return sites;
       }
   return sites;
 }
@@ -118,10 +142,16 @@ std::vector<Site> lattice_sites(const config::BlenderConfig& b, const VesselGrid
 void fill(const config::CaseConfig& c, BlenderWorld& world, std::vector<std::string>& log, const VesselGrids& grids) {
   const auto& b = *c.blender;
   const long count = particle_count(c, world.free_volume);
+  // About 1.5 kB per particle on the host: the specs, the engine's state,
+  // neighbour list and histories on a CPU backend, and the copies a run
+  // downloads for its outputs (benchmarks/RESULTS.md: 600-900 B of state).
+  require_memory(1500.0 * static_cast<double>(count),
+                 c.sources("fill.count") + ": " + std::to_string(count) + " particles",
+                 "lower fill.count / fill.fill_fraction or make the particles larger");
   const double d = b.diameter, pd = b.polydispersity;
   std::mt19937_64 rng(b.seed);
   std::uniform_real_distribution<double> unit(-1.0, 1.0);
-  const std::vector<Site> sites = lattice_sites(b, grids);
+  const std::vector<Site> sites = lattice_sites(b, grids, count);
   if (static_cast<long>(sites.size()) < count)
     throw InputError(c.sources("fill.count") + " asks for " + std::to_string(count) +
                      " particles but only " + std::to_string(sites.size()) +

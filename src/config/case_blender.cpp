@@ -111,6 +111,7 @@ void read_blender(const Section& root, CaseConfig& c) {
   read_baffle(root, bc, *b);
   if (const auto g = root.table("grid")) {
     bc.grid_spacing = g->number("spacing", bc.grid_spacing, Range::at_least(0));
+    if (bc.grid_spacing > 0) c.sources.where["grid.spacing"] = g->where("spacing");
     bc.grid_cache = g->string("cache_dir", bc.grid_cache);
   }
   read_fill(root, bc, c);

@@ -52,7 +52,8 @@ struct PairContactConfig : DampingConfig {
 
 // Where each value came from, for errors raised after reading (the model
 // builder's time-step and placement checks). Keys: "simulation.time_step",
-// "particle.<i>", "wall.<i>", "fill.count" (count or fill_fraction);
+// "particle.<i>", "wall.<i>", "fill.count" (count or fill_fraction),
+// "grid.spacing" (when given);
 // values: "file:line: [section] key".
 struct SourceMap {
   std::string file;

@@ -142,4 +142,13 @@ for threads, says in (("0", "at least 1"), ("100000", "hardware threads"), ("two
     T.check(rc != 0 and says in err and len(err) < 300, f"--threads {threads}: refused, saying {says!r} ({err.strip()!r})")
     T.check(not os.path.exists(ctx.path("threads-" + threads)), f"--threads {threads}: nothing written")
 
+# What cannot fit in memory is refused before it is allocated (a 0.05 mm
+# grid of the tote needs about 6 TiB; 1e9 beads about 1.4 TiB), naming the
+# key, in seconds, with nothing written.
+refused("a grid that cannot fit", ["run", T.TINY_BLENDER, "--set", "grid.spacing=0.00005", *ctx.blender_args()],
+        must_say=("grid.spacing", "GiB of memory", "coarser"))
+refused("a bed that cannot fit", ["run", T.TINY_BLENDER, "--set", "fill.count=1000000000",
+                                  "--set", "fill.diameter=0.0001", *ctx.blender_args()],
+        must_say=("fill.count", "GiB of memory"))
+
 T.finish()
