@@ -8,10 +8,12 @@
 
 #include "app/cli_checks.hpp"
 #include "app/commands.hpp"
+#include "app/openmp_wait.hpp"
 #include "core/backend.hpp"
 #include "core/error.hpp"
 
 int main(int argc, char** argv) {
+  tumble::app::bound_openmp_spinning(argv);
   CLI::App app{"tumble: DEM simulation of granular mixing in tumbling blenders"};
   app.require_subcommand(1);
   tumble::app::CommonOptions common;
