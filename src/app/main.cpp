@@ -39,6 +39,11 @@ int main(int argc, char** argv) {
   } catch (const tumble::RunAborted& e) {
     std::cerr << "tumble: run stopped: " << e.what() << "\n";
     return 3;
+  } catch (const tumble::OutputError& e) {
+    std::cerr << "tumble: " << e.what()
+              << "\n  (every file is replaced only when complete: those written before are intact; free space and "
+                 "continue a blender run with --resume)\n";
+    return 4;
   } catch (const std::exception& e) {
     std::cerr << "tumble: internal error: " << e.what() << "\n";
     return 1;

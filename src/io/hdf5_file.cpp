@@ -1,5 +1,7 @@
 #include "io/hdf5_file.hpp"
 
+#include "core/error.hpp"
+
 #include <filesystem>
 #include <stdexcept>
 #include <utility>
@@ -131,7 +133,7 @@ std::string Shape::text() const {
 File File::create(const std::string& path, const std::string& label) {
   QuietErrors quiet;
   Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
-  if (!f.valid()) throw std::runtime_error(with_detail(label + ": cannot create " + path));
+  if (!f.valid()) throw OutputError(with_detail(label + ": cannot create " + path));
   return File(std::move(f), label);
 }
 
@@ -147,6 +149,7 @@ File File::open_read(const std::string& path, const std::string& label) {
 }
 
 void File::fail(const std::string& what) const { throw std::runtime_error(with_detail(label_ + ": " + what)); }
+void File::fail_write(const std::string& what) const { throw OutputError(with_detail(label_ + ": " + what)); }
 
 void File::write_dataset(const std::string& name, Element element, const Shape& shape,
                          const void* data, const Filters& filters) {
@@ -179,11 +182,11 @@ void File::write_dataset(const std::string& name, Element element, const Shape& 
   Handle set(H5Dcreate2(file_.get(), name.c_str(), file_type(element), space.get(), H5P_DEFAULT,
                         dcpl.get(), H5P_DEFAULT),
              H5Dclose);
-  if (!set.valid()) fail("dataset '" + name + "': cannot create");
+  if (!set.valid()) fail_write("dataset '" + name + "': cannot create");
   if (shape.elements() > 0 &&
       H5Dwrite(set.get(), memory_type(element), H5S_ALL, H5S_ALL, H5P_DEFAULT, data) < 0)
-    fail("dataset '" + name + "': write failed");
-  if (!set.close()) fail("dataset '" + name + "': close failed");
+    fail_write("dataset '" + name + "': write failed");
+  if (!set.close()) fail_write("dataset '" + name + "': close failed");
 }
 
 namespace {
@@ -193,7 +196,7 @@ void write_scalar_attribute(hid_t file, const std::string& label, const std::str
   Handle space(H5Screate(H5S_SCALAR), H5Sclose);
   Handle attr(H5Acreate2(file, name.c_str(), type, space.get(), H5P_DEFAULT, H5P_DEFAULT), H5Aclose);
   if (!attr.valid() || write(attr.get()) < 0)
-    throw std::runtime_error(with_detail(label + ": attribute '" + name + "': write failed"));
+    throw OutputError(with_detail(label + ": attribute '" + name + "': write failed"));
 }
 
 Handle variable_string_type() {

@@ -98,6 +98,7 @@ class File {
  private:
   File(Handle file, std::string label) : file_(std::move(file)), label_(std::move(label)) {}
   [[noreturn]] void fail(const std::string& what) const;
+  [[noreturn]] void fail_write(const std::string& what) const;  // OutputError: the disk refused the data
   Handle open_attribute(const std::string& name) const;
 
   Handle file_;

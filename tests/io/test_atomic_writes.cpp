@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <filesystem>
 
+#include "core/error.hpp"
 #include "io/array_bundle.hpp"
+#include "io/atomic_file.hpp"
 #include "io/csv_writer.hpp"
 #include "io/snapshots.hpp"
 #include "io_test_support.hpp"
@@ -82,4 +84,15 @@ TEST_CASE("a CSV table replaces the old file only when finished", "[io]") {
   }
   CHECK(file_bytes(path) == "step,x\n1,2\n");
   CHECK_FALSE(fs::exists(path + ".partial"));
+}
+
+TEST_CASE("a file that cannot be written is an OutputError naming it, and leaves nothing behind", "[io]") {
+  const std::string dir = fresh_directory("atomic_output_error");
+  const std::string missing = dir + "/no_such_folder/mixing.csv";
+  REQUIRE_THROWS_AS(write_file_atomically(missing, "revolutions\n0\n"), tumble::OutputError);
+  REQUIRE_THROWS_WITH(write_file_atomically(missing, "x"), Contains(missing));
+  ArrayBundle b;
+  b.set_doubles("position", {1, 2, 3}, 3);
+  REQUIRE_THROWS_AS(write_bundle(dir + "/no_such_folder/checkpoint.h5", b), tumble::OutputError);
+  CHECK(std::distance(fs::directory_iterator(dir), fs::directory_iterator()) == 0);
 }
