@@ -2,6 +2,7 @@
 // the run directory, makes the engine for the chosen backend and hands it to
 // the explicit-case runner (app/explicit_run) or the blender study
 // (app/blender_run). Host only: the backend is chosen in make_engine.
+#include <cstdio>
 #include <iostream>
 #include <optional>
 
@@ -83,6 +84,16 @@ int run_case(const RunOptions& o, const std::string& backend) {
   const RunLock lock(paths.dir);
   if (o.resume) remove_stale_temporaries(paths.dir);
   if (!o.resume) io::write_file_atomically(paths.case_copy(), c.text);
+  if (o.resume && !file_exists(paths.checkpoint()) && !file_exists(paths.settled())) {
+    // Stopped (killed, disk full) before its first checkpoint: nothing was
+    // computed that could be continued, so the run starts again in place.
+    std::cerr << "tumble: nothing to continue from in " << paths.dir
+              << " (no checkpoint or settled bed yet); starting the run again\n";
+    RunOptions again = o;
+    again.resume = false;
+    std::remove(paths.mixing().c_str());
+    return run_prepared(again, backend, run, paths);
+  }
   return run_prepared(o, backend, run, paths);
 }
 

@@ -4,6 +4,8 @@
 // a non-zero exit code.
 #include <CLI/CLI.hpp>
 #include <Kokkos_Core.hpp>
+#include <csignal>
+#include <cstdlib>
 #include <iostream>
 
 #include "app/cli_checks.hpp"
@@ -14,6 +16,9 @@
 
 int main(int argc, char** argv) {
   tumble::app::bound_openmp_spinning(argv);
+  // Past a file-size limit (ulimit -f) a write fails with EFBIG, reported
+  // as an OutputError like a full disk, instead of SIGXFSZ killing the run.
+  std::signal(SIGXFSZ, SIG_IGN);
   CLI::App app{"tumble: DEM simulation of granular mixing in tumbling blenders"};
   app.require_subcommand(1);
   tumble::app::CommonOptions common;
@@ -43,7 +48,13 @@ int main(int argc, char** argv) {
     std::cerr << "tumble: " << e.what()
               << "\n  (every file is replaced only when complete: those written before are intact; free space and "
                  "continue a blender run with --resume)\n";
-    return 4;
+    // A file whose last write failed can stay open inside HDF5, and HDF5's
+    // own exit handler then crashes closing it: leave without exit
+    // handlers (Kokkos is already finalised; every output is closed or
+    // abandoned as a temporary).
+    std::cout.flush();
+    std::cerr.flush();
+    std::_Exit(4);
   } catch (const std::exception& e) {
     std::cerr << "tumble: internal error: " << e.what() << "\n";
     return 1;

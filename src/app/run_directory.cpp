@@ -30,8 +30,8 @@ std::string default_run_directory(const std::string& case_path) {
 RunPaths prepare_run_directory(const std::string& dir, bool resume) {
   RunPaths paths{dir};
   if (resume) {
-    if (!fs::exists(paths.checkpoint()) && !fs::exists(paths.settled()))
-      throw InputError("--resume: no checkpoint " + paths.checkpoint() + " and no settled bed " + paths.settled() +
+    if (!fs::exists(paths.checkpoint()) && !fs::exists(paths.settled()) && !fs::exists(paths.case_copy()))
+      throw InputError("--resume: no checkpoint " + paths.checkpoint() + ", settled bed or case.toml in " + dir +
                        " (was the run started with this --out?)");
     return paths;
   }

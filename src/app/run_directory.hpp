@@ -1,6 +1,6 @@
 // app/run_directory: where a run's files go. A new run never writes into an
 // existing non-empty directory (a user's earlier results are never touched);
-// --resume requires the directory and its checkpoint (or settled bed).
+// --resume requires the directory and its checkpoint, settled bed or case.
 #pragma once
 #include <string>
 
@@ -20,8 +20,8 @@ struct RunPaths {
 };
 
 // Throws InputError when a new run would write into an existing non-empty
-// directory, or a resumed run finds neither its checkpoint nor its settled
-// bed.
+// directory, or a resumed run finds none of its checkpoint, settled bed and
+// case.toml.
 RunPaths prepare_run_directory(const std::string& dir, bool resume);
 
 // An exclusive lock on a run directory (flock on DIR/.lock), held while the

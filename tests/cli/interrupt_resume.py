@@ -14,6 +14,9 @@ byte for byte and A's snapshot frames (names, steps and times):
                          checkpoint: only settled.h5 is there
   sigterm-settling       SIGTERM while settling
   sigint-rotating        Ctrl-C (SIGINT) once two samples are written
+  disk-full              no file may grow past 100 kB (RLIMIT_FSIZE): the
+                         settled bed cannot be written, exit 4 naming the
+                         file; --resume then starts the run again in place
 
 Also: a stale NAME.tmp-PID file of a killed run is removed on --resume; a
 second process on a run directory that one holds is refused (exit 2,
@@ -23,6 +26,7 @@ a flipped byte in a dataset of checkpoint.h5 is refused on --resume (exit
 """
 import fcntl
 import glob
+import resource
 import os
 import shutil
 import signal
@@ -143,6 +147,21 @@ out, err = p.communicate(timeout=120)
 T.check(p.returncode == 3 and "interrupted at" in err, f"sigint-rotating: exit 3 ({p.returncode}), says so")
 resume(run, "sigint-rotating")
 same_as_a(run, "sigint-rotating")
+
+# --- a full disk: files may grow to 100 kB only (RLIMIT_FSIZE), so the
+# settled bed cannot be written; the run stops with exit 4 naming the file
+# (no crash: HDF5 keeps the failed file open), and once there is room
+# --resume starts it again and ends as the uninterrupted run
+run = ctx.path("disk-full")
+limit = 100 * 1024
+cmd = ctx.tumble_cmd(["run", T.TINY_BLENDER, "--out", run, "--quiet", *ctx.blender_args(), *FINE])
+p = subprocess.run(cmd, cwd=ctx.work, capture_output=True, text=True, timeout=300,
+                   preexec_fn=lambda: resource.setrlimit(resource.RLIMIT_FSIZE, (limit, limit)))
+T.check(p.returncode == 4 and ".h5" in p.stderr and "internal error" not in p.stderr,
+        f"disk-full: stopped with exit 4 naming the file (rc {p.returncode}: {p.stderr.strip()[-300:]})")
+T.check(not glob.glob(os.path.join(run, "**", "*.tmp-*"), recursive=True), "disk-full: no temporary file left")
+resume(run, "disk-full")
+same_as_a(run, "disk-full")
 
 # --- one process per run directory
 run = ctx.path("locked")
