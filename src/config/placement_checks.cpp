@@ -19,10 +19,17 @@ void check_walls(const CaseConfig& c) {
     const WallSpec& s = c.walls[w].spec;
     for (std::size_t i = 0; i < c.particles.size(); ++i) {
       const double d = dot(c.particles[i].x - s.point, s.normal);
+      const double r = c.particles[i].radius;
       if (d < 0.0)
         throw InputError(particle_name(c, i) + ": the centre is " + format_number(-d) + " m behind " +
                          c.sources("wall." + std::to_string(w)) +
                          " (the normal points into the free side)");
+      // As for two particles: an overlap beyond 1 % of the radius is a
+      // placement mistake, and the contact would fire the particle off (a
+      // sphere half inside a wall left it at 882 m/s).
+      if (r - d > 0.01 * r)
+        throw InputError(particle_name(c, i) + " overlaps " + c.sources("wall." + std::to_string(w)) + " by " +
+                         format_number(r - d) + " m, more than 1 % of its radius (" + format_number(r) + " m)");
     }
   }
 }

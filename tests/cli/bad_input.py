@@ -151,4 +151,10 @@ refused("a bed that cannot fit", ["run", T.TINY_BLENDER, "--set", "fill.count=10
                                   "--set", "fill.diameter=0.0001", *ctx.blender_args()],
         must_say=("fill.count", "GiB of memory"))
 
+# A sphere half inside the plane (centre 0.05 m above it, radius 0.1 m):
+# refused, naming the particle and the wall, instead of launched.
+plane_case = os.path.join(T.REPO, "cases", "examples", "sphere_on_plane.toml")
+refused("sphere half inside a wall", ["run", plane_case, "--set", "particle.0.position=[0, 0, 0.05]"],
+        must_say=("[[particle]] #0", "[[wall]]", "overlaps"))
+
 T.finish()
