@@ -15,6 +15,13 @@ target_compile_definitions(tumble_host PUBLIC ${HDF5_C_DEFINITIONS})
 # survive nvcc_wrapper's quoting in a CUDA build.
 configure_file(${CMAKE_SOURCE_DIR}/cmake/build_config.hpp.in ${TUMBLE_GENERATED_DIR}/tumble/build_config.hpp @ONLY)
 target_include_directories(tumble_host PUBLIC ${TUMBLE_GENERATED_DIR})
+# The git revision, checked at every build (tumble --version, run records).
+add_custom_target(tumble_git_revision
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${TUMBLE_GENERATED_DIR}/tumble/git_revision.hpp
+          -P ${CMAKE_SOURCE_DIR}/cmake/GitRevision.cmake
+  BYPRODUCTS ${TUMBLE_GENERATED_DIR}/tumble/git_revision.hpp
+  COMMENT "git revision")
+add_dependencies(tumble_host tumble_git_revision)
 # Warnings (cmake/TumbleWarnings.cmake) as a usage requirement of tumble_host:
 # every target of tumble links it, directly or through tumble_engine (the
 # engine, the tumble executable, tumble_tests, the benchmarks), so all of

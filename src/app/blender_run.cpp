@@ -17,11 +17,15 @@
 #include "app/event_schedule.hpp"
 #include "app/interrupt.hpp"
 #include "app/progress.hpp"
+#include "app/run_log.hpp"
 #include "app/run_phase.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
 #include <cstdio>
+#include "io/provenance.hpp"
 #include "io/snapshots.hpp"
+
+#include <nlohmann/json.hpp>
 
 namespace tumble::app {
 namespace {
@@ -62,6 +66,7 @@ class BlenderRun {
 
   int run() {
     InterruptGuard guard;
+    steps_at_start_ = engine_.step_count();
     if (o_.resume || !o_.settled_from.empty()) continue_from_checkpoint();
     // A run that colours its bed now takes the revolution-0 sample; one
     // resumed while rotating has it in its time series already.
@@ -91,6 +96,9 @@ class BlenderRun {
   std::vector<analysis::MixingSample> samples_;
   RotationSchedule rotation_;
   std::optional<io::SnapshotSeries> snapshots_;
+  const std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
+  const std::string started_ = utc_now();
+  long steps_at_start_ = 0;
 
   void save(const std::string& path) {
     progress_.phase = phase_name(phase_);
@@ -122,6 +130,7 @@ class BlenderRun {
   void rotate(bool rotation_begins);
   void step_to(double target);
   void observe(double n_rev, bool force_all);
+  void write_summary(const analysis::IndexRates& rates) const;
   int finish();
 };
 
@@ -292,12 +301,52 @@ void BlenderRun::observe(double n_rev, bool force_all) {
   if (events_.pictures_due(n_rev) > 0) write_pictures(body, h, world_.model.rotation, b_, n_rev, paths_.pictures());
 }
 
+// summary.json: the run in one small machine-readable file (for sweeps,
+// scripts and the study report). Wall time and speed are this
+// invocation's (a resumed run reports the part it ran).
+void BlenderRun::write_summary(const analysis::IndexRates& rates) const {
+  using nlohmann::json;
+  const auto index = [](const analysis::IndexResult& r) {
+    return json{{"lacey", r.lacey}, {"rsd", r.rsd}, {"status", analysis::to_string(r.status)}};
+  };
+  const auto fit = [](const analysis::RateFit& f) {
+    return json{{"k_per_revolution", f.k}, {"m0", f.m0}, {"rms_residual", f.rms_residual},
+                {"points", f.points}, {"ok", f.ok}, {"message", f.message}};
+  };
+  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  const long steps = engine_.step_count() - steps_at_start_;
+  json j;
+  j["tumble_version"] = io::provenance().version;
+  j["command_line"] = io::provenance().command_line;
+  j["case"] = c_.path;
+  j["backend"] = engine_.backend();
+  j["device"] = engine_.device();
+  j["particles"] = engine_.particle_count();
+  j["time_step_s"] = engine_.dt();
+  j["settled_at_s"] = progress_.rotation_start;
+  j["revolutions"] = b_.revolutions;
+  j["simulated_time_s"] = engine_.time();
+  j["steps"] = engine_.step_count();
+  j["samples"] = samples_.size();
+  if (!samples_.empty()) {
+    const analysis::MixingSample& last = samples_.back();
+    j["final"] = {{"revolutions", last.revolutions}, {"full", index(last.full)}, {"axial", index(last.axial)},
+                  {"radial", index(last.radial)}};
+  }
+  j["rates"] = {{"full", fit(rates.full)}, {"axial", fit(rates.axial)}, {"radial", fit(rates.radial)}};
+  j["this_invocation"] = {{"started", started_}, {"finished", utc_now()}, {"wall_time_s", seconds},
+                          {"steps", steps},
+                          {"particle_steps_per_s", seconds > 0 ? double(steps) * engine_.particle_count() / seconds : 0.0}};
+  io::write_file_atomically(paths_.summary(), j.dump(2) + "\n");
+}
+
 // The study's results: rates, curves, the DONE marker and the summary.
 int BlenderRun::finish() {
   const analysis::IndexRates rates = analysis::fit_index_rates(samples_);
   analysis::write_rates_csv(paths_.rates(), rates);
   std::string message;
   const bool plotted = analysis::plot_mixing_curves(samples_, paths_.curves(), "tumble: " + c_.path, &message, rates);
+  write_summary(rates);
   io::write_file_atomically(paths_.done_marker(), "finished at t = " + format_number("%.9g", engine_.time()) + " s\n");
   std::cout << "tumble: " << engine_.particle_count() << " particles, " << b_.revolutions << " revolutions on "
             << engine_.backend() << "\n"
@@ -306,7 +355,8 @@ int BlenderRun::finish() {
             << "  time series: " << paths_.mixing() << "\n  rates:       " << paths_.rates() << "\n"
             << "  curves:      " << (plotted ? paths_.curves() : "(not plotted: " + message + ")") << "\n"
             << "  pictures:    " << paths_.pictures() << "/\n  snapshots:   " << snapshots_->xdmf_path()
-            << " (open in ParaView)\n  checkpoint:  " << paths_.checkpoint() << "\n";
+            << " (open in ParaView)\n  checkpoint:  " << paths_.checkpoint() << "\n  summary:     " << paths_.summary()
+            << "\n";
   return 0;
 }
 

@@ -7,6 +7,7 @@
 #include <thread>
 
 #include "tumble/build_config.hpp"
+#include "tumble/git_revision.hpp"
 #include "app/commands.hpp"
 #include "core/backend.hpp"
 
@@ -33,7 +34,7 @@ KokkosSession::KokkosSession(const CommonOptions& options) {
 KokkosSession::~KokkosSession() { Kokkos::finalize(); }
 
 int run_info(const CommonOptions& common) {
-  std::cout << "tumble " << TUMBLE_VERSION << "\n";
+  std::cout << "tumble " << TUMBLE_VERSION << " (git " << TUMBLE_GIT_REVISION << ")\n";
   std::cout << "Kokkos " << KOKKOS_VERSION / 10000 << "." << (KOKKOS_VERSION / 100) % 100 << "."
             << KOKKOS_VERSION % 100 << "\n";
   std::cout << "enabled backends:";

@@ -12,6 +12,7 @@
 #include "app/explicit_run.hpp"
 #include "app/interrupt.hpp"
 #include "app/run_directory.hpp"
+#include "app/run_log.hpp"
 #include "app/run_options.hpp"
 #include "config/case_diff.hpp"
 #include "config/case_file.hpp"
@@ -83,6 +84,7 @@ int run_case(const RunOptions& o, const std::string& backend) {
   const RunPaths paths = prepare_run_directory(dir, o.resume);
   const RunLock lock(paths.dir);
   if (o.resume) remove_stale_temporaries(paths.dir);
+  start_run_log(paths.log(), backend);
   if (!o.resume) io::write_file_atomically(paths.case_copy(), c.text);
   if (o.resume && !file_exists(paths.checkpoint()) && !file_exists(paths.settled())) {
     // Stopped (killed, disk full) before its first checkpoint: nothing was

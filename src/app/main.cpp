@@ -13,13 +13,21 @@
 #include "app/openmp_wait.hpp"
 #include "core/backend.hpp"
 #include "core/error.hpp"
+#include "io/provenance.hpp"
+#include "tumble/build_config.hpp"
+#include "tumble/git_revision.hpp"
 
 int main(int argc, char** argv) {
   tumble::app::bound_openmp_spinning(argv);
   // Past a file-size limit (ulimit -f) a write fails with EFBIG, reported
   // as an OutputError like a full disk, instead of SIGXFSZ killing the run.
   std::signal(SIGXFSZ, SIG_IGN);
+  const std::string version = std::string("tumble ") + TUMBLE_VERSION + " (git " + TUMBLE_GIT_REVISION + "), Kokkos " +
+                              std::to_string(KOKKOS_VERSION / 10000) + "." + std::to_string((KOKKOS_VERSION / 100) % 100) +
+                              "." + std::to_string(KOKKOS_VERSION % 100);
+  tumble::io::set_provenance({version, tumble::io::shell_quoted(argc, argv)});
   CLI::App app{"tumble: DEM simulation of granular mixing in tumbling blenders"};
+  app.set_version_flag("--version", version);
   app.require_subcommand(1);
   tumble::app::CommonOptions common;
   common.backend = tumble::default_backend();

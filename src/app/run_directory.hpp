@@ -17,6 +17,8 @@ struct RunPaths {
   std::string snapshots() const { return dir + "/snapshots"; }
   std::string pictures() const { return dir + "/pictures"; }
   std::string done_marker() const { return dir + "/DONE"; }
+  std::string summary() const { return dir + "/summary.json"; }
+  std::string log() const { return dir + "/run.log"; }
 };
 
 // Throws InputError when a new run would write into an existing non-empty

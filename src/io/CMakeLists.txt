@@ -9,6 +9,7 @@ set(io_sources
   snapshots.cpp
   csv_writer.cpp
   csv_reader.cpp
-  png_file.cpp)
+  png_file.cpp
+  provenance.cpp)
 target_sources(tumble_host PRIVATE ${io_sources})
 tumble_host_only(${io_sources})

@@ -1,6 +1,7 @@
 #include "io/hdf5_file.hpp"
 
 #include "core/error.hpp"
+#include "io/provenance.hpp"
 
 #include <filesystem>
 #include <stdexcept>
@@ -134,7 +135,12 @@ File File::create(const std::string& path, const std::string& label) {
   QuietErrors quiet;
   Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
   if (!f.valid()) throw OutputError(with_detail(label + ": cannot create " + path));
-  return File(std::move(f), label);
+  File file(std::move(f), label);
+  // Every file says which build and command wrote it (io/provenance).
+  const Provenance& p = provenance();
+  if (!p.version.empty()) file.write_attribute("tumble_version", p.version);
+  if (!p.command_line.empty()) file.write_attribute("command_line", p.command_line);
+  return file;
 }
 
 File File::open_read(const std::string& path, const std::string& label) {

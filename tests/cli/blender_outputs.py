@@ -28,9 +28,15 @@ proves that the run directory holds, complete and consistent:
   DataItems name existing datasets of the stated shape;
 - settled.h5 (phase 'settled') and checkpoint.h5 (phase 'rotating', at the
   time of the last sample) with the documented arrays; DONE;
+- the run record: `tumble --version` (tumble, git revision, Kokkos);
+  run.log (command line, that version, dates, backend, host, what was
+  printed); summary.json (particles, samples, rates equal to rates.csv,
+  final index equal to the last mixing.csv row, wall time); the
+  tumble_version and command_line attributes of checkpoint.h5;
 - no temporary (*.tmp-*, *.partial) left anywhere.
 """
 import glob
+import json
 import math
 import os
 import shutil
@@ -228,4 +234,32 @@ for name, phase in (("settled.h5", "settled"), ("checkpoint.h5", "rotating")):
                 T.check(f[a].ndim == 2 and f[a].shape[1] == cols, f"{name}: {a} has shape {f[a].shape}")
         if name == "checkpoint.h5":
             T.check(float(f.attrs["time"]) == mix_times[-1], f"{name}: time {float(f.attrs['time'])} is the last sample's")
+# ---------------------------------------------------------------- run record
+rc, vout, verr = ctx.run(["--version"], global_args=[])
+T.check(rc == 0 and vout.startswith("tumble ") and "git " in vout and "Kokkos " in vout,
+        f"tumble --version names tumble, the git revision and Kokkos ({vout.strip()!r})")
+version = vout.strip()
+log = open(os.path.join(run, "run.log")).read()
+T.check("# command: " in log and "--out " + run in log, "run.log: the command line")
+T.check(f"# version: {version}" in log, "run.log: the version, as --version prints it")
+T.check("# started " in log and "# ended " in log and "# backend: " in log and "# host: " in log,
+        "run.log: start and end dates, backend, host")
+T.check("mixing rate k per revolution" in log, "run.log: what the run printed")
+summary = json.load(open(os.path.join(run, "summary.json")))
+T.check(summary.get("tumble_version") == version, "summary.json: tumble_version")
+T.check(summary.get("particles") == 300, f"summary.json: particles {summary.get('particles')}")
+T.check(summary.get("samples") == len(rows), f"summary.json: samples {summary.get('samples')} = mixing.csv rows")
+for r in rrows:
+    fit = summary.get("rates", {}).get(r[0], {})
+    T.check(abs(fit.get("k_per_revolution", -1) - float(r[1])) <= 1e-12 * max(1.0, abs(float(r[1]))),
+            f"summary.json: rate {r[0]} k = rates.csv k ({fit.get('k_per_revolution')} vs {r[1]})")
+    T.check(fit.get("ok") == (r[5] == "true"), f"summary.json: rate {r[0]} ok as in rates.csv")
+last = rows[-1]
+T.check(abs(summary.get("final", {}).get("full", {}).get("lacey", -1) - float(last[header.index("lacey")])) < 1e-12,
+        "summary.json: final full Lacey index = the last mixing.csv row")
+T.check(summary.get("this_invocation", {}).get("wall_time_s", 0) > 0, "summary.json: wall time")
+with h5py.File(os.path.join(run, "checkpoint.h5"), "r") as f:
+    T.check(T.attr_text(f.attrs.get("tumble_version", "")) == version, "checkpoint.h5: tumble_version attribute")
+    T.check("run " in T.attr_text(f.attrs.get("command_line", "")), "checkpoint.h5: command_line attribute")
+
 T.finish()

@@ -68,7 +68,12 @@ def same_file_contents(a, b, what):
                 bad = np.argwhere(da != db)
                 detail = f", first difference at {tuple(bad[0]) if len(bad) else '(NaN payload)'}"
             T.check(same, f"{what}: dataset {name} {da.dtype} {da.shape} bitwise identical{detail}")
-        ka, kb = dict(fa.attrs), dict(fb.attrs)
+        # command_line says which command wrote the file (io/provenance):
+        # "--resume" for B's later files, so it is the one attribute that
+        # must differ.
+        ka = {k: v for k, v in fa.attrs.items() if k != "command_line"}
+        kb = {k: v for k, v in fb.attrs.items() if k != "command_line"}
+        T.check("command_line" in fa.attrs and "command_line" in fb.attrs, f"{what}: both say which command wrote them")
         T.check(sorted(ka) == sorted(kb), f"{what}: the same attributes")
         for key in sorted(set(ka) & set(kb)):
             va, vb = np.asarray(ka[key]), np.asarray(kb[key])
