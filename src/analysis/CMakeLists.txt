@@ -8,6 +8,7 @@ set(analysis_sources
   mixing_indices.cpp
   mixing_rate.cpp
   time_series.cpp
+  drive_series.cpp
   pattern_picture.cpp
   gnuplot_runner.cpp
   plots.cpp)

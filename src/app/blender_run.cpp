@@ -9,6 +9,7 @@
 #include <iostream>
 #include <optional>
 
+#include "analysis/drive_series.hpp"
 #include "analysis/mixing_rate.hpp"
 #include "analysis/plots.hpp"
 #include "analysis/time_series.hpp"
@@ -94,6 +95,7 @@ class BlenderRun {
   RunProgress progress_;
   std::string last_checkpoint_ = "none yet";  // named in every report of a stopped run
   std::vector<analysis::MixingSample> samples_;
+  std::vector<analysis::DriveSample> drive_;
   RotationSchedule rotation_;
   std::optional<io::SnapshotSeries> snapshots_;
   const std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
@@ -103,6 +105,7 @@ class BlenderRun {
   void save(const std::string& path) {
     progress_.phase = phase_name(phase_);
     progress_.mixing_csv = analysis::format_time_series(samples_);
+    progress_.drive_csv = analysis::format_drive_series(drive_);
     write_checkpoint(path, engine_.checkpoint(), progress_);
     last_checkpoint_ = path + " (t = " + format_number("%.6g", engine_.time()) + " s)";
   }
@@ -171,9 +174,17 @@ void BlenderRun::continue_from_checkpoint() {
 // the samples of mixing.csv up to the checkpoint's time.
 void BlenderRun::restore_samples(const std::string& from, const RunProgress& saved, double time) {
   samples_.clear();
+  drive_.clear();
   if (phase_ != Phase::rotating) {
     std::remove(paths_.mixing().c_str());  // rewritten from revolution 0
+    std::remove(paths_.drive().c_str());
     return;
+  }
+  if (saved.has_drive) {
+    drive_ = analysis::parse_drive_series(saved.drive_csv, from + " (attribute drive_csv)");
+    io::write_file_atomically(paths_.drive(), saved.drive_csv);
+  } else {
+    std::remove(paths_.drive().c_str());  // a checkpoint from before drive.csv: it starts here
   }
   if (saved.has_mixing) {
     samples_ = analysis::parse_time_series(saved.mixing_csv, from + " (attribute mixing_csv)");
@@ -295,6 +306,9 @@ void BlenderRun::observe(double n_rev, bool force_all) {
   if (force_all || events_.analysis_due(n_rev)) {
     samples_.push_back(mixing_sample(body, h.species, world_.analysis, n_rev, engine_.time()));
     analysis::write_time_series_csv(paths_.mixing(), samples_);
+    const double torque = engine_.drive_torque();
+    drive_.push_back({n_rev, engine_.time(), torque, torque * engine_.body_motion().omega + 0.0});  // + 0.0: no -0 at rest
+    io::write_file_atomically(paths_.drive(), analysis::format_drive_series(drive_));
   }
   if (force_all || events_.snapshot_due(n_rev))
     snapshots_->append(make_frame(h, body, engine_.time(), n_rev, engine_.step_count()));
@@ -334,6 +348,9 @@ void BlenderRun::write_summary(const analysis::IndexRates& rates) const {
                   {"radial", index(last.radial)}};
   }
   j["rates"] = {{"full", fit(rates.full)}, {"axial", fit(rates.axial)}, {"radial", fit(rates.radial)}};
+  const analysis::DriveSummary drive = analysis::summarise_drive(drive_, progress_.rotation_start + b_.ramp_time);
+  j["drive"] = {{"samples_at_full_speed", drive.count}, {"mean_torque_nm", drive.mean_torque_nm},
+                {"mean_power_w", drive.mean_power_w}, {"max_abs_torque_nm", drive.max_abs_torque_nm}};
   j["this_invocation"] = {{"started", started_}, {"finished", utc_now()}, {"wall_time_s", seconds},
                           {"steps", steps},
                           {"particle_steps_per_s", seconds > 0 ? double(steps) * engine_.particle_count() / seconds : 0.0}};
@@ -352,7 +369,8 @@ int BlenderRun::finish() {
             << engine_.backend() << "\n"
             << "  mixing rate k per revolution: full " << analysis::rate_summary(rates.full) << ", axial "
             << analysis::rate_summary(rates.axial) << ", radial " << analysis::rate_summary(rates.radial) << "\n"
-            << "  time series: " << paths_.mixing() << "\n  rates:       " << paths_.rates() << "\n"
+            << "  time series: " << paths_.mixing() << "\n  drive:       " << paths_.drive() << "\n  rates:       "
+            << paths_.rates() << "\n"
             << "  curves:      " << (plotted ? paths_.curves() : "(not plotted: " + message + ")") << "\n"
             << "  pictures:    " << paths_.pictures() << "/\n  snapshots:   " << snapshots_->xdmf_path()
             << " (open in ParaView)\n  checkpoint:  " << paths_.checkpoint() << "\n  summary:     " << paths_.summary()

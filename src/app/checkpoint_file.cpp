@@ -22,6 +22,7 @@ void write_checkpoint(const std::string& path, const SimulationCheckpoint& c, co
   b.string_attributes["case"] = progress.case_text;
   b.string_attributes["backend"] = progress.backend;
   b.string_attributes["mixing_csv"] = progress.mixing_csv;
+  b.string_attributes["drive_csv"] = progress.drive_csv;
   b.string_attributes["format"] = "tumble checkpoint 1";
   // A Fletcher-32 checksum per chunk of every dataset: a flipped bit or a
   // torn chunk makes the read fail instead of restoring wrong numbers.
@@ -59,6 +60,9 @@ SimulationCheckpoint read_checkpoint(const std::string& path, RunProgress& progr
   const auto mixing = b.string_attributes.find("mixing_csv");
   progress.has_mixing = mixing != b.string_attributes.end();
   progress.mixing_csv = progress.has_mixing ? mixing->second : std::string();
+  const auto drive = b.string_attributes.find("drive_csv");
+  progress.has_drive = drive != b.string_attributes.end();
+  progress.drive_csv = progress.has_drive ? drive->second : std::string();
   return c;
 }
 

@@ -20,6 +20,8 @@ struct RunProgress {
   // before 2026-12-15.
   std::string mixing_csv;
   bool has_mixing = false;
+  std::string drive_csv;  // drive.csv likewise
+  bool has_drive = false;
 };
 
 void write_checkpoint(const std::string& path, const SimulationCheckpoint& c, const RunProgress& progress);

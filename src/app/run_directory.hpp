@@ -12,6 +12,7 @@ struct RunPaths {
   std::string settled() const { return dir + "/settled.h5"; }
   std::string case_copy() const { return dir + "/case.toml"; }
   std::string mixing() const { return dir + "/mixing.csv"; }
+  std::string drive() const { return dir + "/drive.csv"; }
   std::string rates() const { return dir + "/rates.csv"; }
   std::string curves() const { return dir + "/mixing.png"; }
   std::string snapshots() const { return dir + "/snapshots"; }

@@ -116,6 +116,7 @@ KOKKOS_INLINE_FUNCTION void store_total(const ParticleState<Space>& p, int i, Ve
                                         const WallContactSum<Space>& walls_of) {
   if (walls_of.nw > 0) {
     const WallSum s = walls_of(i);
+    walls_of.record(i, s);
     f = f + s.force;
     t = t + s.torque;
     roll += s.rolling;

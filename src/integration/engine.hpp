@@ -47,6 +47,7 @@ class Engine {
 
   virtual double kinetic_energy() const = 0;  // J
   virtual double max_overlap() const = 0;     // m
+  virtual double drive_torque() const = 0;    // N m about the rotation axis (Simulation::drive_torque)
   // Throws RunAborted when a particle left the vessel or the state holds a NaN/inf.
   virtual void check_health() const = 0;
 

@@ -80,6 +80,10 @@ class Simulation {
 
   double kinetic_energy() const;
   double max_overlap() const;
+  // The torque (N m, about the rotation axis, positive along it) the drive
+  // must supply to hold the turning walls against the particles, from the
+  // last force evaluation; 0 without walls.
+  double drive_torque() const;
   std::size_t device_bytes() const;     // everything, the wall grids included
   std::size_t wall_grid_bytes() const;  // the wall grids and their lower-bound tables
 

@@ -38,6 +38,7 @@ class SimulationEngine final : public Engine {
 
   double kinetic_energy() const override { return sim_.kinetic_energy(); }
   double max_overlap() const override { return sim_.max_overlap(); }
+  double drive_torque() const override { return sim_.drive_torque(); }
   void check_health() const override { sim_.check_health(); }
 
   std::size_t device_bytes() const override { return sim_.device_bytes(); }

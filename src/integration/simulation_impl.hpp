@@ -167,6 +167,7 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
   wall_contacts_.history =
       Kokkos::View<double* [3], Kokkos::LayoutRight, Space>("tumble::Walls::history",
                                                             std::max<std::size_t>(1, std::size_t(n) * walls_.count));
+  wall_contacts_.drive = Kokkos::View<double*, Space>("tumble::Walls::drive_torque", std::max(1, n));
   wall_contacts_.escape = Kokkos::View<long long, Space>("tumble::Walls::escape");
   wall_contacts_.reset_escape();
 
@@ -489,6 +490,17 @@ double Simulation<Space>::kinetic_energy() const {
 }
 
 template <class Space>
+double Simulation<Space>::drive_torque() const {
+  const auto d = wall_contacts_.drive;
+  double sum = 0.0;
+  if (walls_.count == 0) return sum;
+  Kokkos::parallel_reduce(
+      "tumble::Simulation::drive_torque", Kokkos::RangePolicy<Space>(0, p_.n),
+      KOKKOS_LAMBDA(int i, double& total) { total += d(i); }, sum);
+  return sum;
+}
+
+template <class Space>
 double Simulation<Space>::max_overlap() const {
   const auto p = p_;
   const auto off = list_.offsets;
@@ -516,7 +528,7 @@ std::size_t Simulation<Space>::wall_grid_bytes() const {
 template <class Space>
 std::size_t Simulation<Space>::device_bytes() const {
   return p_.bytes() + list_.bytes() + wall_grid_bytes() +
-         wall_contacts_.history.extent(0) * 3 * sizeof(double) +
+         wall_contacts_.history.extent(0) * 3 * sizeof(double) + wall_contacts_.drive.extent(0) * sizeof(double) +
          (grid_.cell_start.extent(0) + 2 * grid_.cell_of.extent(0)) * sizeof(int);
 }
 

@@ -37,24 +37,43 @@ struct WallContacts {
   int wall_materials = 0;
   Kokkos::View<long long, Space> escape;          // lowest id * walls + wall that escaped; no_escape if none
   static constexpr long long no_escape = LLONG_MAX;
+  // Per particle, from the last force evaluation: the torque about the
+  // rotation axis (axis component, N m) that the turning walls exert on it;
+  // summed, the torque the drive must supply to keep the body turning
+  // (the particles push back on the walls with the opposite torque).
+  Kokkos::View<double*, Space> drive;
 
   void reset_escape() { Kokkos::deep_copy(escape, no_escape); }
 
   // The history as the named host array "wall_history" ([n * walls][3]) of
   // checkpoints, and back; restore throws std::runtime_error on a size that
   // does not match the case.
+  // The drive torques travel too ("wall_drive_torque", [n][1]), so that a
+  // resumed run's first sample reports them as the uninterrupted run does;
+  // a checkpoint without them (before 2026-12-15) restores zeros.
   void save(StateArrays& out, int n, int walls) const {
     const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), history);
     NamedTable<double>& t = out.reals["wall_history"];
     t.cols = 3;
     t.values.assign(h.data(), h.data() + 3 * std::size_t(n) * walls);
+    const auto d = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), drive);
+    NamedTable<double>& td = out.reals["wall_drive_torque"];
+    td.cols = 1;
+    td.values.assign(d.data(), d.data() + std::size_t(n));
   }
   void restore(const StateArrays& in, int n, int walls) {
     const auto& values = in.real("wall_history", std::size_t(n) * walls, 3).values;
-    if (values.empty()) return;
-    auto h = Kokkos::create_mirror_view(history);
-    std::copy(values.begin(), values.end(), h.data());
-    Kokkos::deep_copy(history, h);
+    if (!values.empty()) {
+      auto h = Kokkos::create_mirror_view(history);
+      std::copy(values.begin(), values.end(), h.data());
+      Kokkos::deep_copy(history, h);
+    }
+    Kokkos::deep_copy(drive, 0.0);
+    if (in.reals.count("wall_drive_torque") == 0) return;
+    const auto& torques = in.real("wall_drive_torque", std::size_t(n), 1).values;
+    auto d = Kokkos::create_mirror_view(drive);
+    std::copy(torques.begin(), torques.end(), d.data());
+    Kokkos::deep_copy(drive, d);
   }
 };
 
@@ -62,6 +81,7 @@ struct WallSum {
   Vec3 force{0.0, 0.0, 0.0};
   Vec3 torque{0.0, 0.0, 0.0};
   double rolling = 0.0;
+  double drive = 0.0;  // torque of the turning walls on the particle about the rotation axis
 };
 
 // Everything a kernel needs to evaluate the wall contacts of one particle.
@@ -74,6 +94,7 @@ struct WallContactSum {
   Kokkos::View<double* [3], Kokkos::LayoutRight, Space> hist;
   Kokkos::View<laws::PairParams*, Space> params;
   Kokkos::View<long long, Space> escape;
+  Kokkos::View<double*, Space> drive;
   BodyMotion body;
   double dt;
   int nw, nwm;
@@ -81,7 +102,7 @@ struct WallContactSum {
   WallContactSum(const ParticleState<Space>& state, const WallSet<Space>& walls, const WallContacts<Space>& contacts,
                  const BodyMotion& motion, double step)
       : p(state), specs(walls.specs), band_slot(walls.band_slot), band_nodes(walls.band_nodes),
-        hist(contacts.history), params(contacts.params), escape(contacts.escape), body(motion), dt(step),
+        hist(contacts.history), params(contacts.params), escape(contacts.escape), drive(contacts.drive), body(motion), dt(step),
         nw(walls.count), nwm(contacts.wall_materials) {}
 
   KOKKOS_INLINE_FUNCTION void clear(int i, int k) const {
@@ -146,9 +167,17 @@ struct WallContactSum {
       sum.force += res.force;
       sum.torque += res.torque;
       sum.rolling += res.rolling;
+      // About the axis through the centre c: the force acts at the contact,
+      // (x_c - c) x F = (x_i - c) x F + (x_c - x_i) x F, and res.torque is
+      // the second term plus the rolling couple.
+      if (w.rotating) sum.drive += dot(cross(xi - body.centre, res.force) + res.torque, body.axis);
     }
     return sum;
   }
+
+  // Stores the drive torque of particle i's walls (every kernel that
+  // evaluates them calls this with their sum).
+  KOKKOS_INLINE_FUNCTION void record(int i, const WallSum& s) const { drive(i) = s.drive; }
 };
 
 // Adds the wall contacts to the force, torque and rolling already set.
@@ -160,6 +189,7 @@ void compute_wall_forces(const ParticleState<Space>& p, const WallSet<Space>& wa
   Kokkos::parallel_for(
       "tumble::Walls::forces", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
         const WallSum s = walls_of(i);
+        walls_of.record(i, s);
         store3(p.load, i, load3(p.load, i) + s.force);
         store3(p.torque, i, load3(p.torque, i) + s.torque);
         p.load(i, 3) += s.rolling;

@@ -33,6 +33,8 @@ proves that the run directory holds, complete and consistent:
   printed); summary.json (particles, samples, rates equal to rates.csv,
   final index equal to the last mixing.csv row, wall time); the
   tumble_version and command_line attributes of checkpoint.h5;
+- drive.csv: one row per mixing sample (same revolutions and times), no
+  power at rest, a positive torque while the body lifts the bed;
 - no temporary (*.tmp-*, *.partial) left anywhere.
 """
 import glob
@@ -261,5 +263,14 @@ T.check(summary.get("this_invocation", {}).get("wall_time_s", 0) > 0, "summary.j
 with h5py.File(os.path.join(run, "checkpoint.h5"), "r") as f:
     T.check(T.attr_text(f.attrs.get("tumble_version", "")) == version, "checkpoint.h5: tumble_version attribute")
     T.check("run " in T.attr_text(f.attrs.get("command_line", "")), "checkpoint.h5: command_line attribute")
+
+# ---------------------------------------------------------------- drive
+dheader, drows = T.read_csv(os.path.join(run, "drive.csv"))
+T.check(dheader == ["revolutions", "time_s", "torque_nm", "power_w"], f"drive.csv header {dheader}")
+T.check([r[:2] for r in drows] == [r[:2] for r in rows], "drive.csv: one row per mixing sample, same revolutions and times")
+T.check(float(drows[0][3]) == 0.0, "drive.csv: no power before the body turns")
+turning = [r for r in drows if float(r[0]) > 0]
+T.check(any(float(r[2]) > 0 for r in turning), "drive.csv: the drive holds a positive torque while lifting the bed")
+T.check(summary.get("drive", {}).get("samples_at_full_speed", 0) > 0, "summary.json: drive summary")
 
 T.finish()

@@ -4,7 +4,8 @@ the files of the run left alone, and damaged or foreign files are refused.
 
 Run A goes uninterrupted to the end. Each other run is stopped one way,
 continued with --resume, and must end with A's mixing.csv and rates.csv
-byte for byte and A's snapshot frames (names, steps and times):
+and drive.csv byte for byte and A's snapshot frames (names, steps and
+times):
 
   kill-after-checkpoint  a run that took samples after its last checkpoint
                          and was then killed (SIGKILL, full disk): made
@@ -58,7 +59,7 @@ def text(path):
 
 
 def same_as_a(run, what):
-    for name in ("mixing.csv", "rates.csv"):
+    for name in ("mixing.csv", "drive.csv", "rates.csv"):
         a, b = text(os.path.join(run_a, name)), text(os.path.join(run, name)) if os.path.exists(os.path.join(run, name)) else ""
         T.check(a == b, f"{what}: {name} identical to the uninterrupted run's "
                         f"({len(b.splitlines())} lines against {len(a.splitlines())})")
