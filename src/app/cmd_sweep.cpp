@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 
 #include "analysis/plots.hpp"
@@ -18,6 +19,9 @@
 #include "config/case_file.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
+#include "io/csv_writer.hpp"
+
+#include <nlohmann/json.hpp>
 
 namespace tumble::app {
 namespace {
@@ -104,24 +108,84 @@ void run_or_resume(RunOptions run, const std::string& name, const config::CaseCo
   run_case(run, backend);
 }
 
-// The summary table and what the rate plot needs, one finished run at a time.
+// The summary of a sweep, one row per finished point, from each run's
+// summary.json: summary.csv (full precision, units in the header, run
+// directories relative to the sweep folder) and summary.md (the same at 4
+// significant digits, for reading); plus what the rate plot needs.
 struct SweepSummary {
-  std::ostringstream table;
+  std::vector<std::vector<std::string>> rows;  // csv cells
+  std::vector<std::vector<std::string>> md_rows;
+  std::vector<std::string> header;
   std::vector<double> xs;
   std::vector<analysis::IndexRates> all_rates;
   bool numeric_first = true;  // the first varied parameter's values are all numbers
   int finished = 0, total = 0;
 
-  explicit SweepSummary(const std::vector<Axis>& axes) {
-    for (const auto& a : axes) table << a.key << ",";
-    table << "k_full,k_axial,k_radial,m0_full,m0_axial,m0_radial,run_dir\n";
+  static const char* const* index_names() {
+    static const char* const names[] = {"full", "axial", "radial"};
+    return names;
   }
 
-  void add(const std::vector<Axis>& axes, const std::vector<std::size_t>& index, const std::string& run_dir) {
-    const analysis::IndexRates r = analysis::read_rates_csv(RunPaths{run_dir}.rates());
-    for (std::size_t k = 0; k < axes.size(); ++k) table << axes[k].values[index[k]] << ",";
-    table << r.full.k << "," << r.axial.k << "," << r.radial.k << "," << r.full.m0 << "," << r.axial.m0 << ","
-          << r.radial.m0 << "," << run_dir << "\n";
+  explicit SweepSummary(const std::vector<Axis>& axes) {
+    for (const auto& a : axes) header.push_back(a.key);
+    header.insert(header.end(), {"particles", "revolutions"});
+    for (int k = 0; k < 3; ++k) {
+      const std::string n = index_names()[k];
+      header.insert(header.end(), {"k_" + n + "_per_rev", "m0_" + n, "rms_residual_" + n, "points_" + n, "ok_" + n});
+    }
+    header.insert(header.end(), {"final_lacey_full", "final_lacey_axial", "final_lacey_radial",
+                                 "mean_drive_torque_nm", "mean_drive_power_w", "wall_time_s", "run_dir", "messages"});
+  }
+
+  void add(const std::vector<Axis>& axes, const std::vector<std::size_t>& index, const std::string& run_dir,
+           const std::string& name) {
+    const RunPaths paths{run_dir};
+    // Runs finished before summary.json existed give their rates only.
+    nlohmann::json j = nlohmann::json::object();
+    if (file_exists(paths.summary())) {
+      try {
+        std::ifstream in(paths.summary());
+        j = nlohmann::json::parse(in);
+      } catch (const std::exception& e) {
+        throw InputError("tumble sweep: " + paths.summary() + " cannot be read: " + e.what());
+      }
+    }
+    const analysis::IndexRates r = analysis::read_rates_csv(paths.rates());
+    const analysis::RateFit* fits[] = {&r.full, &r.axial, &r.radial};
+    std::vector<std::string> row, md;
+    for (std::size_t k = 0; k < axes.size(); ++k) {
+      row.push_back(axes[k].values[index[k]]);
+      md.push_back(axes[k].values[index[k]]);
+    }
+    const auto number = [](const nlohmann::json& v) { return v.is_number() ? v.get<double>() : 0.0; };
+    const auto g4 = [](double v) {
+      char text[32];
+      std::snprintf(text, sizeof text, "%.4g", v);
+      return std::string(text);
+    };
+    row.push_back(std::to_string(j.value("particles", 0)));
+    row.push_back(io::csv_number(number(j["revolutions"])));
+    md.push_back(std::to_string(j.value("particles", 0)));
+    std::string messages;
+    for (int k = 0; k < 3; ++k) {
+      const analysis::RateFit& f = *fits[k];
+      row.insert(row.end(), {io::csv_number(f.k), io::csv_number(f.m0), io::csv_number(f.rms_residual),
+                             std::to_string(f.points), f.ok ? "true" : "false"});
+      md.push_back(f.ok ? g4(f.k) : "no fit");
+      if (!f.message.empty()) messages += std::string(messages.empty() ? "" : "; ") + index_names()[k] + ": " + f.message;
+    }
+    const nlohmann::json& final = j["final"];
+    for (const char* n : {"full", "axial", "radial"})
+      row.push_back(io::csv_number(final.is_object() ? number(final[n]["lacey"]) : 0.0));
+    const nlohmann::json& drive = j["drive"];
+    const double torque = drive.is_object() ? number(drive["mean_torque_nm"]) : 0.0;
+    const double power = drive.is_object() ? number(drive["mean_power_w"]) : 0.0;
+    const double wall = number(j["this_invocation"]["wall_time_s"]);
+    row.insert(row.end(), {io::csv_number(torque), io::csv_number(power), io::csv_number(wall), name,
+                           io::csv_field(messages)});
+    md.insert(md.end(), {g4(torque), g4(power), g4(wall), name});
+    rows.push_back(row);
+    md_rows.push_back(md);
     try {
       xs.push_back(std::stod(axes[0].values[index[0]]));
     } catch (...) {
@@ -131,9 +195,42 @@ struct SweepSummary {
     ++finished;
   }
 
+  std::string csv() const {
+    std::string out;
+    for (std::size_t c = 0; c < header.size(); ++c) out += (c ? "," : "") + header[c];
+    out += "\n";
+    for (const auto& row : rows) {
+      for (std::size_t c = 0; c < row.size(); ++c) out += (c ? "," : "") + row[c];
+      out += "\n";
+    }
+    return out;
+  }
+
+  std::string markdown(const std::vector<Axis>& axes) const {
+    std::vector<std::string> h;
+    for (const auto& a : axes) h.push_back(a.key);
+    h.insert(h.end(), {"particles", "k full /rev", "k axial /rev", "k radial /rev", "drive torque N m",
+                       "drive power W", "wall time s", "run"});
+    std::string out = "# tumble sweep summary\n\n|";
+    for (const auto& c : h) out += " " + c + " |";
+    out += "\n|";
+    for (std::size_t c = 0; c < h.size(); ++c) out += " --- |";
+    out += "\n";
+    for (const auto& row : md_rows) {
+      out += "|";
+      for (const auto& c : row) out += " " + c + " |";
+      out += "\n";
+    }
+    out += "\nk: fitted mixing rate per revolution (M = 1 - (1 - M0) exp(-k N)); \"no fit\": the fit failed "
+           "(summary.csv has its message). Drive: mean over the samples at full speed.\n";
+    return out;
+  }
+
   void write(const std::string& root, const std::vector<Axis>& axes) const {
-    io::write_file_atomically(root + "/summary.csv", table.str());
-    std::printf("tumble sweep: %d of %d runs finished; summary %s/summary.csv\n", finished, total, root.c_str());
+    io::write_file_atomically(root + "/summary.csv", csv());
+    io::write_file_atomically(root + "/summary.md", markdown(axes));
+    std::printf("tumble sweep: %d of %d runs finished; summary %s/summary.csv and summary.md\n", finished, total,
+                root.c_str());
     if (finished > 0 && numeric_first && axes.size() == 1) {
       std::string message;
       if (analysis::plot_rate_vs_parameter(xs, all_rates, axes[0].key, root + "/rates.png", "tumble sweep", &message))
@@ -183,7 +280,7 @@ int run_sweep(const CommonOptions& common) {
     std::string name;
     const RunOptions run = combination_run(o, axes, index, root, name);
     run_or_resume(run, name, cases[point++], common.backend);
-    if (file_exists(RunPaths{run.out_dir}.rates())) summary.add(axes, index, run.out_dir);
+    if (file_exists(RunPaths{run.out_dir}.rates())) summary.add(axes, index, run.out_dir, name);
   } while (next_combination(index, axes));
   summary.write(root, axes);
   return 0;

@@ -5,14 +5,17 @@ same command, and a finished sweep is not run again.
 1. `tumble sweep CASE --vary baffle.blade_length=0.12,0.2 --out DIR
    --stop-after 0.25`: exit 0; starts both runs (stderr), each stops at 0.25
    revolutions with a checkpoint and no DONE; summary.csv has the header
-   (blade_length, k_full, k_axial, k_radial, m0_*, run_dir) and no rows;
+   (blade_length, particles, revolutions, per index k/m0/rms/points/ok,
+   final Lacey indices, drive torque and power, wall time, run_dir,
+   messages) and no rows;
    stdout says 0 of 2 runs finished. Each run's case.toml has its own
    blade_length.
 2. The same command without --stop-after: stderr says both runs are
    resuming; both finish (DONE); summary.csv has 2 rows, one per
-   blade_length in order, whose k columns are the runs' own rates.csv values
-   (the summary prints 6 significant digits) and whose run_dir is the run's
-   directory; stdout says 2 of 2; rates.png is a PNG when gnuplot exists.
+   blade_length in order, whose k and ok columns are the runs' own rates.csv
+   cells (full precision), whose final axial Lacey index is the run's last
+   sample and whose run_dir is the point's folder name; summary.md has a row
+   per point; stdout says 2 of 2; rates.png is a PNG when gnuplot exists.
 3. The same command again: stderr says both were skipped, nothing in the run
    directories changes (sha256 of every file), summary.csv is the same.
 4. The same command with a changed setting (--set fill.seed=2):
@@ -32,7 +35,11 @@ values = ["0.12", "0.2"]
 names = [f"baffle.blade_length_{v}" for v in values]
 command = ["sweep", T.TINY_BLENDER, "--vary", "baffle.blade_length=" + ",".join(values), "--out", sweep,
            *ctx.blender_args()]
-summary_header = ["baffle.blade_length", "k_full", "k_axial", "k_radial", "m0_full", "m0_axial", "m0_radial", "run_dir"]
+summary_header = ["baffle.blade_length", "particles", "revolutions"]
+for index in ("full", "axial", "radial"):
+    summary_header += [f"k_{index}_per_rev", f"m0_{index}", f"rms_residual_{index}", f"points_{index}", f"ok_{index}"]
+summary_header += ["final_lacey_full", "final_lacey_axial", "final_lacey_radial", "mean_drive_torque_nm",
+                   "mean_drive_power_w", "wall_time_s", "run_dir", "messages"]
 
 # 1. stopped after 0.25 revolutions
 rc, out, err = ctx.run(command + ["--stop-after", "0.25"])
@@ -66,12 +73,21 @@ T.check(header == summary_header, f"second sweep: summary.csv header {header}")
 T.check(len(rows) == 2, f"second sweep: summary.csv has {len(rows)} rows (2)")
 for row, name, v in zip(rows, names, values):
     T.check(row[0] == v, f"summary row for {name}: blade_length {row[0]}")
-    T.check(os.path.normpath(row[-1]) == os.path.join(sweep, name), f"summary row for {name}: run_dir {row[-1]}")
+    run_dir = row[summary_header.index("run_dir")]
+    T.check(run_dir == name, f"summary row for {name}: run_dir {run_dir} (relative to the sweep folder)")
+    T.check(row[summary_header.index("particles")] == "300", f"summary row for {name}: 300 particles")
     rates = {r[0]: r for r in T.read_csv(os.path.join(sweep, name, "rates.csv"))[1]}
-    for column, index in zip(("k_full", "k_axial", "k_radial"), ("full", "axial", "radial")):
-        got = float(row[summary_header.index(column)])
-        want = float(rates[index][1]) if index in rates else float("nan")
-        T.check(abs(got - want) <= 1e-5 * abs(want) + 1e-12, f"summary row for {name}: {column} {got} = rates.csv k {want}")
+    for index in ("full", "axial", "radial"):
+        column = f"k_{index}_per_rev"
+        got = row[summary_header.index(column)]
+        want = rates[index][1] if index in rates else "missing"
+        T.check(got == want, f"summary row for {name}: {column} {got} = rates.csv k {want} (full precision)")
+        T.check(row[summary_header.index(f"ok_{index}")] == rates[index][5], f"summary row for {name}: ok_{index}")
+    final = T.read_csv(os.path.join(sweep, name, "mixing.csv"))
+    T.check(float(row[summary_header.index("final_lacey_axial")]) == float(final[1][-1][final[0].index("axial_lacey")]),
+            f"summary row for {name}: final axial Lacey = the run's last sample")
+md = open(os.path.join(sweep, "summary.md")).read()
+T.check(md.count("\n| 0.") == 2 and "k axial /rev" in md, "second sweep: summary.md has a row per point")
 if shutil.which("gnuplot"):
     T.check(T.is_png(os.path.join(sweep, "rates.png")), "second sweep: rates.png is a PNG")
 summary_text = open(os.path.join(sweep, "summary.csv")).read()
