@@ -10,8 +10,11 @@
 namespace tumble::app {
 
 std::vector<double> picture_revolutions(const config::BlenderConfig& b) {
-  if (!b.pictures_at.empty()) return b.pictures_at;
-  return {0.0, 0.5 * b.revolutions, b.revolutions};
+  if (b.pictures_at.empty()) return {0.0, 0.5 * b.revolutions, b.revolutions};
+  std::vector<double> kept;
+  for (double r : b.pictures_at)
+    if (r <= b.revolutions * (1.0 + 1e-12)) kept.push_back(r);
+  return kept;
 }
 
 double picture_extent(const geometry::ToteParams& tote) {

@@ -9,6 +9,7 @@
 #include <random>
 
 #include "app/memory_check.hpp"
+#include "config/case_reader.hpp"
 #include "config/model_builder.hpp"
 #include "core/error.hpp"
 #include "geometry/baffle.hpp"
@@ -201,6 +202,13 @@ BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::st
   add_vessel_walls(c, world, log, grids);
   fill(c, world, log, grids);
   set_time_step_and_rotation(c, world);
+  const auto& b = *c.blender;
+  std::string past;
+  for (double r : b.pictures_at)
+    if (r > b.revolutions * (1.0 + 1e-12)) past += (past.empty() ? "" : ", ") + config::format_number(r);
+  if (!past.empty())
+    log.push_back("note: analysis.pictures_at " + past + " lie past the end of the run (" +
+                  config::format_number(b.revolutions) + " revolutions): no pictures there");
   return world;
 }
 

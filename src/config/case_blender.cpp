@@ -99,7 +99,9 @@ void read_analysis(const Section& root, BlenderConfig& bc) {
   bc.analysis_interval = a->number("interval", bc.analysis_interval, Range::above(0));
   bc.cell_size = a->number("cell_size", bc.cell_size, Range::at_least(0));
   bc.min_particles = static_cast<int>(a->integer("min_particles", bc.min_particles, 1, 1000000000));
-  if (auto at = a->numbers("pictures_at", Range::closed(0, bc.revolutions))) bc.pictures_at = std::move(*at);
+  // Revolutions past the end are allowed (a shorter run of a case needs one
+  // override): they are skipped with a note (app/blender_setup).
+  if (auto at = a->numbers("pictures_at", Range::at_least(0))) bc.pictures_at = std::move(*at);
 }
 
 }  // namespace

@@ -33,6 +33,8 @@ proves that the run directory holds, complete and consistent:
   printed); summary.json (particles, samples, rates equal to rates.csv,
   final index equal to the last mixing.csv row, wall time); the
   tumble_version and command_line attributes of checkpoint.h5;
+- a shorter run of the case needs only --set blender.revolutions: the
+  picture revolution past the end is skipped with a note;
 - drive.csv: one row per mixing sample (same revolutions and times), no
   power at rest, a positive torque while the body lifts the bed;
 - no temporary (*.tmp-*, *.partial) left anywhere.
@@ -272,5 +274,13 @@ T.check(float(drows[0][3]) == 0.0, "drive.csv: no power before the body turns")
 turning = [r for r in drows if float(r[0]) > 0]
 T.check(any(float(r[2]) > 0 for r in turning), "drive.csv: the drive holds a positive torque while lifting the bed")
 T.check(summary.get("drive", {}).get("samples_at_full_speed", 0) > 0, "summary.json: drive summary")
+
+# ---------------------------------------------------------------- a shorter run needs one override
+short = ctx.path("short")
+rc, sout, serr = ctx.run(["run", T.TINY_BLENDER, "--out", short, *ctx.blender_args(), "--set", "blender.revolutions=0.25"])
+T.check(rc == 0, f"--set blender.revolutions=0.25 alone runs (pictures_at lists 0.5; rc {rc})")
+T.check("pictures_at 0.5 lie past the end" in serr, "a picture revolution past the end is noted")
+T.check(sorted(os.listdir(os.path.join(short, "pictures"))) == ["axial_rev00.000.png", "radial_rev00.000.png"],
+        "only the pictures within the run are drawn")
 
 T.finish()
