@@ -101,6 +101,8 @@ class BlenderRun {
   const std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
   const std::string started_ = utc_now();
   long steps_at_start_ = 0;
+  double settle_energy_ = -1;  // mean kinetic energy per particle when settling ended (this invocation)
+  bool settled_quiet_ = false;
 
   void save(const std::string& path) {
     progress_.phase = phase_name(phase_);
@@ -208,6 +210,7 @@ void BlenderRun::settle() {
     checked();
     const double mean_energy = engine_.kinetic_energy() / engine_.particle_count();
     if (!o_.quiet) settling.update(engine_.time(), "mean kinetic energy " + format_number("%.3g", mean_energy) + " J");
+    settle_energy_ = mean_energy;
     if (mean_energy < b_.settle_energy && engine_.time() > 0.05) break;
     if (interrupted()) {
       save(paths_.checkpoint());
@@ -216,6 +219,12 @@ void BlenderRun::settle() {
     }
   }
   settling.finish();
+  settled_quiet_ = settle_energy_ < b_.settle_energy;
+  if (!settled_quiet_)
+    std::cerr << "warning: settling stopped at its time limit (fill.settle_time = " << b_.settle_time
+              << " s) with a mean kinetic energy of " << format_number("%.3g", settle_energy_) << " J per particle, "
+              << format_number("%.3g", settle_energy_ / b_.settle_energy)
+              << " times fill.settle_energy: the bed may still be moving; raise fill.settle_time\n";
   phase_ = Phase::settled;
   save(paths_.settled());
 }
@@ -338,6 +347,8 @@ void BlenderRun::write_summary(const analysis::IndexRates& rates) const {
   j["particles"] = engine_.particle_count();
   j["time_step_s"] = engine_.dt();
   j["settled_at_s"] = progress_.rotation_start;
+  if (settle_energy_ >= 0)  // known when this invocation settled the bed
+    j["settling"] = {{"mean_kinetic_energy_j", settle_energy_}, {"target_j", b_.settle_energy}, {"quiet", settled_quiet_}};
   j["revolutions"] = b_.revolutions;
   j["simulated_time_s"] = engine_.time();
   j["steps"] = engine_.step_count();

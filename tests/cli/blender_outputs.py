@@ -34,7 +34,10 @@ proves that the run directory holds, complete and consistent:
   final index equal to the last mixing.csv row, wall time); the
   tumble_version and command_line attributes of checkpoint.h5;
 - a shorter run of the case needs only --set blender.revolutions: the
-  picture revolution past the end is skipped with a note;
+  picture revolution past the end is skipped with a note; with settling cut
+  short (fill.settle_time 0.06 s) the run warns that the bed may still be
+  moving, and summary.json says settling was not quiet (the main run's
+  outcome agrees with its own energy and target);
 - drive.csv: one row per mixing sample (same revolutions and times), no
   power at rest, a positive torque while the body lifts the bed;
 - no temporary (*.tmp-*, *.partial) left anywhere.
@@ -277,10 +280,21 @@ T.check(summary.get("drive", {}).get("samples_at_full_speed", 0) > 0, "summary.j
 
 # ---------------------------------------------------------------- a shorter run needs one override
 short = ctx.path("short")
-rc, sout, serr = ctx.run(["run", T.TINY_BLENDER, "--out", short, *ctx.blender_args(), "--set", "blender.revolutions=0.25"])
+rc, sout, serr = ctx.run(["run", T.TINY_BLENDER, "--out", short, *ctx.blender_args(), "--set", "blender.revolutions=0.25",
+                          "--set", "fill.settle_time=0.06"])
 T.check(rc == 0, f"--set blender.revolutions=0.25 alone runs (pictures_at lists 0.5; rc {rc})")
 T.check("pictures_at 0.5 lie past the end" in serr, "a picture revolution past the end is noted")
 T.check(sorted(os.listdir(os.path.join(short, "pictures"))) == ["axial_rev00.000.png", "radial_rev00.000.png"],
         "only the pictures within the run are drawn")
+# ... and settling cut short by fill.settle_time (0.06 s) is warned about
+T.check("warning: settling stopped at its time limit" in serr and "raise fill.settle_time" in serr,
+        "settling stopped at its time limit with the bed moving: warned")
+settling = json.load(open(os.path.join(short, "summary.json"))).get("settling", {})
+T.check(settling.get("quiet") is False and settling.get("mean_kinetic_energy_j", 0) > settling.get("target_j", 1),
+        f"summary.json: settling not quiet ({settling})")
+main_settling = summary.get("settling", {})
+T.check(isinstance(main_settling.get("quiet"), bool) and
+        main_settling["quiet"] == (main_settling.get("mean_kinetic_energy_j", 1) < main_settling.get("target_j", 0)),
+        f"summary.json of the main run: settling outcome consistent ({main_settling})")
 
 T.finish()
