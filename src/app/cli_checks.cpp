@@ -25,26 +25,26 @@ bool parse_number(const std::string& text, double& value, std::string& error) {
 
 }  // namespace
 
-CLI::Validator positive_number() {
+// A validator that parses the value as a number and accepts it when `ok`
+// holds; otherwise "<value> <fails>".
+template <class Ok>
+CLI::Validator number_check(Ok ok, const char* fails, const char* description) {
   return CLI::Validator(
-      [](std::string& text) {
+      [ok, fails](std::string& text) {
         double v;
         std::string error;
         if (!parse_number(text, v, error)) return error;
-        return v > 0 ? std::string() : text + " is not a positive number";
+        return ok(v) ? std::string() : text + " " + fails;
       },
-      "POSITIVE");
+      description);
+}
+
+CLI::Validator positive_number() {
+  return number_check([](double v) { return v > 0; }, "is not a positive number", "POSITIVE");
 }
 
 CLI::Validator non_negative_number() {
-  return CLI::Validator(
-      [](std::string& text) {
-        double v;
-        std::string error;
-        if (!parse_number(text, v, error)) return error;
-        return v >= 0 ? std::string() : text + " is negative";
-      },
-      "NON-NEGATIVE");
+  return number_check([](double v) { return v >= 0; }, "is negative", "NON-NEGATIVE");
 }
 
 CLI::Validator thread_count() {
