@@ -15,6 +15,7 @@
 #include "app/run_log.hpp"
 #include "app/run_options.hpp"
 #include "config/case_diff.hpp"
+#include "config/case_reader.hpp"
 #include "config/case_file.hpp"
 #include "config/model_builder.hpp"
 #include "core/error.hpp"
@@ -34,17 +35,35 @@ struct PreparedRun {
 };
 
 // A resumed run continues the physics it started with: the case given now
-// (file and --set) must resolve to the run's own case.toml. Returns that
-// case, with only the grid cache taken from the case given now.
-config::CaseConfig case_to_resume(const RunOptions& o, const config::CaseConfig& now, const std::string& dir) {
+// (file and --set) must resolve to the run's own case.toml. The one
+// exception is a longer run: when only blender.revolutions differs and
+// grows, the run is extended (`extended` set; the returned case has the new
+// length). Returns that case, with only the grid cache taken from the case
+// given now.
+config::CaseConfig case_to_resume(const RunOptions& o, const config::CaseConfig& now, const std::string& dir,
+                                  bool& extended) {
   const RunPaths probe{dir};
+  extended = false;
   if (!file_exists(probe.case_copy())) throw InputError("--resume: " + probe.case_copy() + " is missing");
   config::CaseConfig saved = config::read_case(probe.case_copy());
   const std::string changed = config::case_differences(saved.text, now.text);
-  if (!changed.empty())
+  if (!changed.empty() && saved.blender && now.blender && now.blender->revolutions != saved.blender->revolutions) {
+    const std::string set = "blender.revolutions=" + config::format_number(now.blender->revolutions);
+    config::CaseConfig longer = config::read_case_text(saved.text, probe.case_copy(), {set});
+    if (config::case_differences(longer.text, now.text).empty()) {
+      if (now.blender->revolutions < saved.blender->revolutions)
+        throw InputError("--resume --set " + set + ": the run in " + dir + " was started for " +
+                         config::format_number(saved.blender->revolutions) +
+                         " revolutions; a run can be extended, not shortened (use --stop-after to stop early)");
+      extended = true;
+      saved = std::move(longer);
+    }
+  }
+  if (!changed.empty() && !extended)
     throw InputError("--resume: " + o.case_path + (o.overrides.empty() ? "" : " with the --set values") +
                      " differs from the case the run in " + dir + " was started with (" + probe.case_copy() +
-                     "): " + changed + ". Resume with the same case and --set values, or start a new run");
+                     "): " + changed + ". Resume with the same case and --set values (only blender.revolutions may "
+                     "grow, to extend the run), or start a new run");
   if (saved.blender && now.blender) saved.blender->grid_cache = now.blender->grid_cache;
   return saved;
 }
@@ -76,7 +95,8 @@ int run_case(const RunOptions& o, const std::string& backend) {
   const config::CaseConfig& c = run.config;
   if (!c.blender && (o.resume || !o.settled_from.empty()))
     throw InputError("--resume and --from-settled apply to blender cases only");
-  if (o.resume) run.config = case_to_resume(o, c, dir);
+  bool extended = false;
+  if (o.resume) run.config = case_to_resume(o, c, dir, extended);
   if (c.blender) run.world = make_blender_world(c, run.log);
   else run.explicit_model = config::build_explicit_model(c);
   if (const std::string w = config::case_time_step_warning(c); !w.empty()) std::cerr << "warning: " << w << "\n";
@@ -85,6 +105,13 @@ int run_case(const RunOptions& o, const std::string& backend) {
   const RunLock lock(paths.dir);
   if (o.resume) remove_stale_temporaries(paths.dir);
   start_run_log(paths.log(), backend);
+  if (extended) {
+    // The run's case now asks for more revolutions; it is no longer done.
+    std::cerr << "tumble: extending the run in " << paths.dir << " to " << run.config.blender->revolutions
+              << " revolutions\n";
+    io::write_file_atomically(paths.case_copy(), run.config.text);
+    std::remove(paths.done_marker().c_str());
+  }
   if (!o.resume) io::write_file_atomically(paths.case_copy(), c.text);
   if (o.resume && !file_exists(paths.checkpoint()) && !file_exists(paths.settled())) {
     // Stopped (killed, disk full) before its first checkpoint: nothing was
