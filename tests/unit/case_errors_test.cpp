@@ -160,8 +160,10 @@ TEST_CASE("blender case errors name the table, the key and the line", "[config][
   const std::string t5 = replaced(small_blender, "count = 1000", "count = 1000\nloading = \"left-right\"");
   CHECK_THAT(error_of(t5), Contains(at(t5, "left-right") + " [fill] loading = \"left-right\": must be one of \"axial\", "
                                                            "\"top-bottom\", \"front-back\", \"random\""));
-  const std::string t6 = replaced(small_blender, "[fill]", "[analysis]\npictures_at = [0, 6]\n\n[fill]");
-  CHECK_THAT(error_of(t6), Contains(at(t6, "pictures_at") + " [analysis] pictures_at = [0, 6]: entry 1 (6) must be in [0, 5]"));
+  // (Revolutions past the end are allowed and skipped with a note; a
+  // negative one is refused.)
+  const std::string t6 = replaced(small_blender, "[fill]", "[analysis]\npictures_at = [0, -1]\n\n[fill]");
+  CHECK_THAT(error_of(t6), Contains(at(t6, "pictures_at") + " [analysis] pictures_at = [0, -1]: entry 1 (-1) must be"));
   const std::string t7 = replaced(small_blender, "[contact.particle_wall]", "[contact.particle_walls]");
   CHECK_THAT(error_of(t7), Contains(at(t7, "[contact.particle_walls]") + " unknown table [contact.particle_walls] "
                                                                          "(did you mean 'particle_wall'?)"));
