@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <iostream>
 #include <optional>
 
@@ -22,7 +23,6 @@
 #include "app/run_phase.hpp"
 #include "core/error.hpp"
 #include "io/atomic_file.hpp"
-#include <cstdio>
 #include "io/provenance.hpp"
 #include "io/snapshots.hpp"
 
@@ -146,10 +146,7 @@ std::string resume_source(const RunPaths& paths) {
   const bool have_checkpoint = file_exists(paths.checkpoint()), have_settled = file_exists(paths.settled());
   if (!have_settled) return paths.checkpoint();
   if (!have_checkpoint) return paths.settled();
-  RunProgress ignored;
-  const double t_checkpoint = read_checkpoint(paths.checkpoint(), ignored).time;
-  const double t_settled = read_checkpoint(paths.settled(), ignored).time;
-  return t_settled > t_checkpoint ? paths.settled() : paths.checkpoint();
+  return checkpoint_time(paths.settled()) > checkpoint_time(paths.checkpoint()) ? paths.settled() : paths.checkpoint();
 }
 
 // --resume continues the run's own checkpoint (and its mixing samples);

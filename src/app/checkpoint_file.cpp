@@ -5,6 +5,7 @@
 
 #include "core/error.hpp"
 #include "io/array_bundle.hpp"
+#include "io/hdf5_file.hpp"
 
 namespace tumble::app {
 
@@ -64,6 +65,14 @@ SimulationCheckpoint read_checkpoint(const std::string& path, RunProgress& progr
   progress.has_drive = drive != b.string_attributes.end();
   progress.drive_csv = progress.has_drive ? drive->second : std::string();
   return c;
+}
+
+double checkpoint_time(const std::string& path) {
+  try {
+    return io::hdf5::File::open_read(path, "checkpoint " + path).read_double_attribute("time");
+  } catch (const std::exception& e) {
+    throw InputError(std::string(e.what()) + " (" + path + " is damaged or not a tumble checkpoint)");
+  }
 }
 
 }  // namespace tumble::app

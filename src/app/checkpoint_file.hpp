@@ -26,5 +26,8 @@ struct RunProgress {
 
 void write_checkpoint(const std::string& path, const SimulationCheckpoint& c, const RunProgress& progress);
 SimulationCheckpoint read_checkpoint(const std::string& path, RunProgress& progress);
+// The simulated time a checkpoint was written at, from its attributes alone
+// (no array is read). InputError naming the file when it cannot be read.
+double checkpoint_time(const std::string& path);
 
 }  // namespace tumble::app
