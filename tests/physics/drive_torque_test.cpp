@@ -25,12 +25,7 @@ namespace {
 constexpr double g = 9.81, r = 0.002;
 
 Model floor_model(double mu, bool rotating, Vec3 axis, Vec3 centre, double omega) {
-  const laws::Material glass = test::soft_glass();
-  Model model;
-  model.particle_materials = {glass};
-  model.wall_materials = {glass};
-  model.particle_particle = test::with_restitution(0.5, mu, 0.0);
-  model.particle_wall = model.particle_particle;
+  Model model = test::one_material_model(test::soft_glass(), mu);
   WallInput floor = test::plane({0, 0, 0}, {0, 0, 1}, "floor");
   floor.spec.rotating = rotating;
   model.walls = {floor};

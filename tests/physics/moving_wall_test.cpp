@@ -27,11 +27,7 @@ TEMPLATE_LIST_TEST_CASE("a sphere on a turning floor reaches the floor's surface
                         "[physics]", tumble::EnabledBackends) {
   const double g = 9.81, r = 0.002, mu = 0.3, omega = 2.0, r0 = 0.05;
   const laws::Material glass = test::soft_glass();
-  Model model;
-  model.particle_materials = {glass};
-  model.wall_materials = {glass};
-  model.particle_particle = test::with_restitution(0.5, mu, 0.0);
-  model.particle_wall = model.particle_particle;
+  Model model = test::one_material_model(glass, mu);
   // Resting at its static Hertz overlap: m g = (4/3) Y* sqrt(R) delta^1.5,
   // Y* = Y / (2 (1 - nu^2)) for the glass-glass contact.
   const double m = test::sphere_mass(glass, r);

@@ -48,6 +48,18 @@ inline ParticleSpec sphere(Vec3 x, Vec3 v, double r, Vec3 w = {0, 0, 0}, int mat
   return s;
 }
 
+// One material for particles and walls, restitution 0.5, sliding
+// friction mu, no rolling resistance: the model of the floor and turntable
+// tests (moving_wall_test, drive_torque_test), without particles or walls.
+inline Model one_material_model(const laws::Material& m, double mu) {
+  Model model;
+  model.particle_materials = {m};
+  model.wall_materials = {m};
+  model.particle_particle = with_restitution(0.5, mu, 0.0);
+  model.particle_wall = model.particle_particle;
+  return model;
+}
+
 inline WallInput plane(Vec3 point, Vec3 normal, const char* name = "plane") {
   WallInput w;
   w.spec.kind = WallKind::plane;
