@@ -14,6 +14,7 @@
 #include "analysis/time_series.hpp"
 #include "app/commands.hpp"
 #include "app/run_directory.hpp"
+#include "app/run_log.hpp"
 #include "app/run_options.hpp"
 #include "config/case_diff.hpp"
 #include "config/case_file.hpp"
@@ -280,6 +281,7 @@ int run_sweep(const CommonOptions& common) {
     std::string name;
     const RunOptions run = combination_run(o, axes, index, root, name);
     run_or_resume(run, name, cases[point++], common.backend);
+    stop_run_log();  // the sweep's own lines stay out of the point's run.log
     if (file_exists(RunPaths{run.out_dir}.rates())) summary.add(axes, index, run.out_dir, name);
   } while (next_combination(index, axes));
   summary.write(root, axes);

@@ -86,6 +86,8 @@ std::string utc_now() {
   return text;
 }
 
+void stop_run_log() { the_log().close(); }
+
 void start_run_log(const std::string& path, const std::string& backend) {
   RunLog& log = the_log();
   log.open(path);

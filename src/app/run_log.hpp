@@ -12,6 +12,11 @@ namespace tumble::app {
 // per point). Throws OutputError when the file cannot be opened.
 void start_run_log(const std::string& path, const std::string& backend);
 
+// Ends the log opened last (its "# ended" line); stdout and stderr go to
+// the screen only again. A sweep calls it after each point, so its own
+// lines stay out of the points' logs.
+void stop_run_log();
+
 // The current UTC time, ISO 8601 ("2026-12-15T15:30:00Z").
 std::string utc_now();
 
