@@ -106,8 +106,6 @@ class BlenderRun {
 
   void save(const std::string& path) {
     progress_.phase = phase_name(phase_);
-    progress_.mixing_csv = analysis::format_time_series(samples_);
-    progress_.drive_csv = analysis::format_drive_series(drive_);
     write_checkpoint(path, engine_.checkpoint(), progress_);
     last_checkpoint_ = path + " (t = " + format_number("%.6g", engine_.time()) + " s)";
   }
@@ -181,19 +179,22 @@ void BlenderRun::restore_samples(const std::string& from, const RunProgress& sav
   }
   if (saved.has_drive) {
     drive_ = analysis::parse_drive_series(saved.drive_csv, from + " (attribute drive_csv)");
+    progress_.drive_csv = saved.drive_csv;
     io::write_file_atomically(paths_.drive(), saved.drive_csv);
   } else {
     std::remove(paths_.drive().c_str());  // a checkpoint from before drive.csv: it starts here
   }
   if (saved.has_mixing) {
     samples_ = analysis::parse_time_series(saved.mixing_csv, from + " (attribute mixing_csv)");
+    progress_.mixing_csv = saved.mixing_csv;
     io::write_file_atomically(paths_.mixing(), saved.mixing_csv);
     return;
   }
   if (!file_exists(paths_.mixing())) return;
   for (const analysis::MixingSample& s : analysis::read_time_series_csv(paths_.mixing()))
     if (s.time_s <= time) samples_.push_back(s);
-  analysis::write_time_series_csv(paths_.mixing(), samples_);
+  progress_.mixing_csv = analysis::format_time_series(samples_);
+  io::write_file_atomically(paths_.mixing(), progress_.mixing_csv);
 }
 
 // Settles with the vessel at rest until the bed is quiet (mean kinetic
@@ -311,10 +312,13 @@ void BlenderRun::observe(double n_rev, bool force_all) {
   const auto body = to_body_frame(h.x, engine_.body_motion().rotation, world_.model.rotation.centre);
   if (force_all || events_.analysis_due(n_rev)) {
     samples_.push_back(mixing_sample(body, h.species, world_.analysis, n_rev, engine_.time()));
-    analysis::write_time_series_csv(paths_.mixing(), samples_);
+    // The texts written are the ones checkpoints keep (save() reads them).
+    progress_.mixing_csv = analysis::format_time_series(samples_);
+    io::write_file_atomically(paths_.mixing(), progress_.mixing_csv);
     const double torque = engine_.drive_torque();
     drive_.push_back({n_rev, engine_.time(), torque, torque * engine_.body_motion().omega + 0.0});  // + 0.0: no -0 at rest
-    io::write_file_atomically(paths_.drive(), analysis::format_drive_series(drive_));
+    progress_.drive_csv = analysis::format_drive_series(drive_);
+    io::write_file_atomically(paths_.drive(), progress_.drive_csv);
   }
   if (force_all || events_.snapshot_due(n_rev))
     snapshots_->append(make_frame(h, body, engine_.time(), n_rev, engine_.step_count()));

@@ -8,6 +8,15 @@
 #include "io/hdf5_file.hpp"
 
 namespace tumble::app {
+namespace {
+
+// HDF5 and checksum failures: the file is damaged, which is the user's to
+// know about (exit 2), not an internal error.
+InputError damaged(const std::string& path, const std::exception& e) {
+  return InputError(std::string(e.what()) + " (" + path + " is damaged or not a tumble checkpoint)");
+}
+
+}  // namespace
 
 void write_checkpoint(const std::string& path, const SimulationCheckpoint& c, const RunProgress& progress) {
   io::ArrayBundle b;
@@ -39,9 +48,7 @@ SimulationCheckpoint read_checkpoint(const std::string& path, RunProgress& progr
   } catch (const InputError&) {
     throw;
   } catch (const std::exception& e) {
-    // HDF5 and checksum failures: the file is damaged, which is the user's
-    // to know about (exit 2), not an internal error.
-    throw InputError(std::string(e.what()) + " (" + path + " is damaged or not a tumble checkpoint)");
+    throw damaged(path, e);
   }
   SimulationCheckpoint c;
   const std::int64_t n = b.int64_attribute("n");
@@ -71,7 +78,7 @@ double checkpoint_time(const std::string& path) {
   try {
     return io::hdf5::File::open_read(path, "checkpoint " + path).read_double_attribute("time");
   } catch (const std::exception& e) {
-    throw InputError(std::string(e.what()) + " (" + path + " is damaged or not a tumble checkpoint)");
+    throw damaged(path, e);
   }
 }
 

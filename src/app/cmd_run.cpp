@@ -120,7 +120,6 @@ int run_case(const RunOptions& o, const std::string& backend) {
               << " (no checkpoint or settled bed yet); starting the run again\n";
     RunOptions again = o;
     again.resume = false;
-    std::remove(paths.mixing().c_str());
     return run_prepared(again, backend, run, paths);
   }
   return run_prepared(o, backend, run, paths);

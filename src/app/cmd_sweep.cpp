@@ -87,14 +87,12 @@ void check_finished_point(const RunPaths& paths, const std::string& name, const 
                      " away to run that point again");
 }
 
-// Skips a finished run, resumes a checkpointed one, sets an incomplete one
-// aside and starts it again. A finished run is skipped only if it ran the
-// case this point would run now (`now`, resolved); otherwise the sweep
-// stops with what differs, before anything is run or overwritten.
-void run_or_resume(RunOptions run, const std::string& name, const config::CaseConfig& now, const std::string& backend) {
+// Skips a finished run (run_sweep has checked that it ran this point's
+// case), resumes a checkpointed one, sets an incomplete one aside and
+// starts it again.
+void run_or_resume(RunOptions run, const std::string& name, const std::string& backend) {
   const RunPaths paths{run.out_dir};
   if (file_exists(paths.done_marker())) {
-    check_finished_point(paths, name, now);
     std::fprintf(stderr, "tumble sweep: %s finished earlier, skipped (same case)\n", name.c_str());
     return;
   }
@@ -261,26 +259,25 @@ int run_sweep(const CommonOptions& common) {
   // and every finished point is compared with what it would run now: a bad
   // value or a changed sweep is reported at once, not after hours of runs.
   std::vector<std::size_t> index(axes.size(), 0);
-  std::vector<config::CaseConfig> cases;
   do {
     std::string name;
     const RunOptions run = combination_run(o, axes, index, root, name);
+    config::CaseConfig now;
     try {
-      cases.push_back(config::read_case(run.case_path, run.overrides));
+      now = config::read_case(run.case_path, run.overrides);
     } catch (const InputError& e) {
       throw InputError("tumble sweep: point " + name + ": " + e.what() + "; nothing was run");
     }
-    if (file_exists(RunPaths{run.out_dir}.done_marker())) check_finished_point(RunPaths{run.out_dir}, name, cases.back());
+    if (file_exists(RunPaths{run.out_dir}.done_marker())) check_finished_point(RunPaths{run.out_dir}, name, now);
   } while (next_combination(index, axes));
 
   make_directories(root);
   SweepSummary summary(axes);
-  std::size_t point = 0;
   do {
     ++summary.total;
     std::string name;
     const RunOptions run = combination_run(o, axes, index, root, name);
-    run_or_resume(run, name, cases[point++], common.backend);
+    run_or_resume(run, name, common.backend);
     stop_run_log();  // the sweep's own lines stay out of the point's run.log
     if (file_exists(RunPaths{run.out_dir}.rates())) summary.add(axes, index, run.out_dir, name);
   } while (next_combination(index, axes));
