@@ -5,6 +5,7 @@
 #include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -55,6 +56,23 @@ Params starting_guess(const std::vector<double>& n, const std::vector<double>& m
   const double intercept = (sy - slope * sx) / sw;
   // The clamp only matters for data far from N = 0 with a steep slope.
   return {std::exp(std::min(intercept, 50.0)), std::max(-slope, 0.0)};
+}
+
+// The usual linearised estimate: covariance s^2 (J^T J)^-1 at the minimum
+// (e.g. Bates & Watts 1988, Nonlinear Regression Analysis, section 2.3).
+double k_standard_error(const std::vector<double>& n, const Params& p, double cost) {
+  const double nan = std::numeric_limits<double>::quiet_NaN();
+  if (n.size() < 3) return nan;
+  Eigen::Matrix2d jtj = Eigen::Matrix2d::Zero();
+  for (double x : n) {
+    const double e = std::exp(-p.k * x);
+    const Eigen::Vector2d j(-e, p.a * x * e);
+    jtj += j * j.transpose();
+  }
+  const double det = jtj.determinant();
+  if (!(det > 1e-14 * jtj(0, 0) * jtj(1, 1)) || !(det > 0.0)) return nan;
+  const double s2 = cost / static_cast<double>(n.size() - 2);
+  return std::sqrt(s2 * jtj(0, 0) / det);
 }
 
 }  // namespace
@@ -140,6 +158,7 @@ RateFit fit_mixing_rate(const std::vector<double>& revolutions, const std::vecto
   fit.k = p.k;
   fit.m0 = 1.0 - p.a;
   fit.rms_residual = std::sqrt(cost / static_cast<double>(n));
+  fit.k_stderr = k_standard_error(revolutions, p, cost);
   fit.ok = true;
   const double span = distinct.back() - distinct.front();
   if (std::fabs(p.a) <= 1e-9) {

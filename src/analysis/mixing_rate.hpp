@@ -2,6 +2,7 @@
 // fitted over revolutions N (SPEC.md section 4; the first-order model of
 // mixing as used e.g. by Lacey 1954 and Fan, Chen & Lai 1990).
 #pragma once
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -16,6 +17,12 @@ struct RateFit {
   int points;           // points fitted
   bool ok;
   std::string message;  // why ok is false, or a remark on a fit that is ok
+  // Asymptotic standard error of k from the fit alone: sqrt(s^2 [(J^T J)^-1]_kk)
+  // at the minimum, s^2 = sum of squared residuals / (points - 2). NaN with
+  // fewer than 3 points or a singular J^T J. Successive samples of one run
+  // are correlated, so this understates the run-to-run spread; a second
+  // seed measures that (docs/analysis.md).
+  double k_stderr = std::numeric_limits<double>::quiet_NaN();
 };
 
 // Least squares over (M0, k) by Levenberg-Marquardt (Marquardt 1963, SIAM J.

@@ -1,5 +1,7 @@
 #include "analysis/time_series.hpp"
 
+#include <cmath>
+
 #include <stdexcept>
 
 #include "io/atomic_file.hpp"
@@ -137,11 +139,13 @@ std::vector<MixingSample> parse_time_series(const std::string& text, const std::
 }
 
 std::string format_rates(const IndexRates& rates) {
-  std::string out = "index,k,m0,rms_residual,points,ok,message\n";
+  std::string out = "index,k,k_stderr,m0,rms_residual,points,ok,message\n";
   for (int i = 0; i < 3; ++i) {
     const RateFit& f = rates.*kRateMembers[i];
     const std::string name = kRateIndexNames[i];
-    out += name + ',' + io::csv_finite_number(f.k, name + " k") + ',' +
+    // k_stderr is empty where the fit cannot give it (fewer than 3 points).
+    const std::string stderr_cell = std::isfinite(f.k_stderr) ? io::csv_number(f.k_stderr) : "";
+    out += name + ',' + io::csv_finite_number(f.k, name + " k") + ',' + stderr_cell + ',' +
            io::csv_finite_number(f.m0, name + " m0") + ',' +
            io::csv_finite_number(f.rms_residual, name + " rms_residual") + ',' + std::to_string(f.points) + ',' +
            (f.ok ? "true" : "false") + ',' + io::csv_field(f.message) + '\n';
@@ -168,6 +172,8 @@ IndexRates read_rates_csv(const std::string& path) {
     seen[i] = true;
     RateFit& f = rates.*kRateMembers[i];
     f.k = t.finite_number(row, "k");
+    // Optional: rates.csv files written before 2026-12-16 have no k_stderr.
+    if (t.has_column("k_stderr") && !t.text(row, "k_stderr").empty()) f.k_stderr = t.finite_number(row, "k_stderr");
     f.m0 = t.finite_number(row, "m0");
     f.rms_residual = t.finite_number(row, "rms_residual");
     f.points = t.integer(row, "points");

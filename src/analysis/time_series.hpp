@@ -27,8 +27,9 @@ std::vector<MixingSample> read_time_series_csv(const std::string& path);
 // names it in errors.
 std::vector<MixingSample> parse_time_series(const std::string& text, const std::string& label);
 
-// Rates file: header index,k,m0,rms_residual,points,ok,message and rows
-// full, axial, radial.
+// Rates file: header index,k,k_stderr,m0,rms_residual,points,ok,message and
+// rows full, axial, radial (k_stderr empty where not defined; files without
+// that column, from before 2026-12-16, still read).
 std::string format_rates(const IndexRates& rates);
 void write_rates_csv(const std::string& path, const IndexRates& rates);
 IndexRates read_rates_csv(const std::string& path);

@@ -334,7 +334,8 @@ void BlenderRun::write_summary(const analysis::IndexRates& rates) const {
     return json{{"lacey", r.lacey}, {"rsd", r.rsd}, {"status", analysis::to_string(r.status)}};
   };
   const auto fit = [](const analysis::RateFit& f) {
-    return json{{"k_per_revolution", f.k}, {"m0", f.m0}, {"rms_residual", f.rms_residual},
+    const json k_stderr = std::isfinite(f.k_stderr) ? json(f.k_stderr) : json(nullptr);
+    return json{{"k_per_revolution", f.k}, {"k_stderr", k_stderr}, {"m0", f.m0}, {"rms_residual", f.rms_residual},
                 {"points", f.points}, {"ok", f.ok}, {"message", f.message}};
   };
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();

@@ -4,6 +4,7 @@
 // parameter. Re-running the same command resumes: finished runs (DONE) are
 // skipped, checkpointed ones continue, and an incomplete directory without a
 // checkpoint is set aside (renamed, never deleted) and started again.
+#include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
@@ -130,7 +131,7 @@ struct SweepSummary {
     header.insert(header.end(), {"particles", "revolutions"});
     for (int k = 0; k < 3; ++k) {
       const std::string n = index_names()[k];
-      header.insert(header.end(), {"k_" + n + "_per_rev", "m0_" + n, "rms_residual_" + n, "points_" + n, "ok_" + n});
+      header.insert(header.end(), {"k_" + n + "_per_rev", "k_stderr_" + n, "m0_" + n, "rms_residual_" + n, "points_" + n, "ok_" + n});
     }
     header.insert(header.end(), {"final_lacey_full", "final_lacey_axial", "final_lacey_radial",
                                  "mean_drive_torque_nm", "mean_drive_power_w", "wall_time_s", "run_dir", "messages"});
@@ -168,9 +169,10 @@ struct SweepSummary {
     std::string messages;
     for (int k = 0; k < 3; ++k) {
       const analysis::RateFit& f = *fits[k];
-      row.insert(row.end(), {io::csv_number(f.k), io::csv_number(f.m0), io::csv_number(f.rms_residual),
+      row.insert(row.end(), {io::csv_number(f.k), std::isfinite(f.k_stderr) ? io::csv_number(f.k_stderr) : "",
+                             io::csv_number(f.m0), io::csv_number(f.rms_residual),
                              std::to_string(f.points), f.ok ? "true" : "false"});
-      md.push_back(f.ok ? g4(f.k) : "no fit");
+      md.push_back(!f.ok ? "no fit" : std::isfinite(f.k_stderr) ? g4(f.k) + " ± " + g4(f.k_stderr) : g4(f.k));
       if (!f.message.empty()) messages += std::string(messages.empty() ? "" : "; ") + index_names()[k] + ": " + f.message;
     }
     const nlohmann::json& final = j["final"];
@@ -220,7 +222,8 @@ struct SweepSummary {
       for (const auto& c : row) out += " " + c + " |";
       out += "\n";
     }
-    out += "\nk: fitted mixing rate per revolution (M = 1 - (1 - M0) exp(-k N)); \"no fit\": the fit failed "
+    out += "\nk: fitted mixing rate per revolution (M = 1 - (1 - M0) exp(-k N)), ± its standard error from the "
+           "fit alone (successive samples are correlated, so seeds spread more); \"no fit\": the fit failed "
            "(summary.csv has its message). Drive: mean over the samples at full speed.\n";
     return out;
   }

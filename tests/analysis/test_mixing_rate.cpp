@@ -4,6 +4,7 @@
 #include <Eigen/Dense>
 #include <cmath>
 #include <stdexcept>
+#include <random>
 
 #include "analysis/mixing_rate.hpp"
 
@@ -132,4 +133,37 @@ TEST_CASE("index rates use only samples whose index is valid", "[analysis]") {
   CHECK(rates.axial.k == Approx(k).epsilon(1e-8));
   CHECK(rates.axial.points == static_cast<int>(c.n.size()) - 1);
   CHECK(rates.radial.points == static_cast<int>(c.n.size()));
+}
+
+TEST_CASE("rate fit's standard error of k matches the spread of k over noisy repeats", "[analysis]") {
+  // Independent check of k_stderr: refit the same curve with many
+  // realisations of Gaussian noise of known sigma; the standard deviation of
+  // the fitted k over the repeats is what the standard error estimates.
+  const double k = 0.35, m0 = 0.05, sigma = 0.01;
+  const Curve clean = model_curve(k, m0, 20.0);
+  std::mt19937 rng(12345);
+  std::normal_distribution<double> gauss(0.0, sigma);
+  constexpr int repeats = 400;
+  double sum = 0, sum_sq = 0, stderr_sum = 0;
+  for (int r = 0; r < repeats; ++r) {
+    Curve c = clean;
+    for (double& m : c.m) m += gauss(rng);
+    const RateFit f = fit_mixing_rate(c.n, c.m);
+    REQUIRE(f.ok);
+    REQUIRE(std::isfinite(f.k_stderr));
+    sum += f.k;
+    sum_sq += f.k * f.k;
+    stderr_sum += f.k_stderr;
+  }
+  const double mean = sum / repeats;
+  const double spread = std::sqrt((sum_sq - repeats * mean * mean) / (repeats - 1));
+  const double reported = stderr_sum / repeats;
+  INFO("spread of k " << spread << ", mean reported standard error " << reported);
+  // 400 repeats give the spread to about 1/sqrt(2 * 400) = 3.5 %.
+  CHECK(reported == Approx(spread).epsilon(0.15));
+
+  const RateFit exact = fit_mixing_rate(clean.n, clean.m);
+  CHECK(exact.k_stderr < 1e-8);
+  const RateFit two = fit_mixing_rate({0.0, 1.0}, {0.1, 0.5});
+  CHECK(std::isnan(two.k_stderr));
 }

@@ -34,7 +34,8 @@ set(cli_tests
   info_and_calibrate info_and_calibrate.py  300
   bench              bench_command.py       300
   resume_refuses_changed_case resume_changed_case.py 600
-  interrupt_resume   interrupt_resume.py    600)
+  interrupt_resume   interrupt_resume.py    600
+  study_tiny         study_tiny.py          1800)
 
 list(LENGTH cli_tests cli_count)
 math(EXPR cli_last "${cli_count} - 1")

@@ -109,7 +109,9 @@ for pre in ("", "axial_", "radial_"):
     T.check(all(s == "ok" for s in mix.get(pre + "status", ["missing"])), f"mixing.csv {pre}status all ok")
 
 rheader, rrows = T.read_csv(os.path.join(run, "rates.csv"))
-T.check(rheader == ["index", "k", "m0", "rms_residual", "points", "ok", "message"], f"rates.csv header {rheader}")
+T.check(rheader == ["index", "k", "k_stderr", "m0", "rms_residual", "points", "ok", "message"], f"rates.csv header {rheader}")
+for r in rrows:
+    T.check(r[2] == "" or (math.isfinite(float(r[2])) and float(r[2]) >= 0), f"rates.csv {r[0]} k_stderr {r[2]!r} empty or >= 0")
 T.check([r[0] for r in rrows] == ["full", "axial", "radial"], "rates.csv rows full, axial, radial")
 
 
@@ -260,7 +262,7 @@ for r in rrows:
     fit = summary.get("rates", {}).get(r[0], {})
     T.check(abs(fit.get("k_per_revolution", -1) - float(r[1])) <= 1e-12 * max(1.0, abs(float(r[1]))),
             f"summary.json: rate {r[0]} k = rates.csv k ({fit.get('k_per_revolution')} vs {r[1]})")
-    T.check(fit.get("ok") == (r[5] == "true"), f"summary.json: rate {r[0]} ok as in rates.csv")
+    T.check(fit.get("ok") == (r[6] == "true"), f"summary.json: rate {r[0]} ok as in rates.csv")
 last = rows[-1]
 T.check(abs(summary.get("final", {}).get("full", {}).get("lacey", -1) - float(last[header.index("lacey")])) < 1e-12,
         "summary.json: final full Lacey index = the last mixing.csv row")

@@ -37,7 +37,7 @@ command = ["sweep", T.TINY_BLENDER, "--vary", "baffle.blade_length=" + ",".join(
            *ctx.blender_args()]
 summary_header = ["baffle.blade_length", "particles", "revolutions"]
 for index in ("full", "axial", "radial"):
-    summary_header += [f"k_{index}_per_rev", f"m0_{index}", f"rms_residual_{index}", f"points_{index}", f"ok_{index}"]
+    summary_header += [f"k_{index}_per_rev", f"k_stderr_{index}", f"m0_{index}", f"rms_residual_{index}", f"points_{index}", f"ok_{index}"]
 summary_header += ["final_lacey_full", "final_lacey_axial", "final_lacey_radial", "mean_drive_torque_nm",
                    "mean_drive_power_w", "wall_time_s", "run_dir", "messages"]
 
@@ -82,7 +82,9 @@ for row, name, v in zip(rows, names, values):
         got = row[summary_header.index(column)]
         want = rates[index][1] if index in rates else "missing"
         T.check(got == want, f"summary row for {name}: {column} {got} = rates.csv k {want} (full precision)")
-        T.check(row[summary_header.index(f"ok_{index}")] == rates[index][5], f"summary row for {name}: ok_{index}")
+        T.check(row[summary_header.index(f"ok_{index}")] == rates[index][6], f"summary row for {name}: ok_{index}")
+        T.check(row[summary_header.index(f"k_stderr_{index}")] == rates[index][2],
+                f"summary row for {name}: k_stderr_{index} = rates.csv k_stderr")
     final = T.read_csv(os.path.join(sweep, name, "mixing.csv"))
     T.check(float(row[summary_header.index("final_lacey_axial")]) == float(final[1][-1][final[0].index("axial_lacey")]),
             f"summary row for {name}: final axial Lacey = the run's last sample")

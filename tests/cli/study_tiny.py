@@ -1,0 +1,129 @@
+#!/usr/bin/env python3
+"""cli_study_tiny: `scripts/run-study --tiny` runs the study's whole pipeline
+(issue 13) on the CPU and gathers a report that matches its runs.
+
+1. `scripts/run-study --tiny --list` names the eight groups (axial and
+   top-bottom: blades, none, seeds; front-back: blades, none).
+2. `scripts/run-study --tiny --out DIR --tumble TUMBLE --threads 1`: exit 0;
+   every group's sweep folder has summary.csv and summary.md; the report has
+   runs.csv with one row per configuration (12: 2 blade lengths, no baffle
+   with 2 seeds and the default blade's second seed for axial and
+   top-bottom, no baffle and the default blade for front-back), each row's k
+   and particles equal to its run's rates.csv and summary.json; rates.csv
+   with one row per loading and baffle whose k is the mean of its runs and
+   whose seed spread is their standard deviation; a mixing curve per run;
+   the rate and curve plots as PNG files (when gnuplot exists).
+3. The same command again runs nothing (every point finished: the sweeps
+   skip them) and writes the same runs.csv.
+4. A definition with an unknown key is refused with exit 2 naming the key.
+"""
+import csv
+import json
+import math
+import os
+import subprocess
+import sys
+
+import clitest as T
+
+ctx = T.Context()
+script = os.path.join(T.REPO, "scripts", "run-study")
+out = ctx.path("study")
+base = [sys.executable, script, "--tiny", "--out", out, "--tumble", ctx.tumble, "--threads", "1",
+        "--set", f"grid.cache_dir={ctx.grid_cache}"]
+
+
+def run(cmd, timeout=1500):
+    p = subprocess.run(cmd, capture_output=True, text=True, timeout=timeout)
+    print(f"$ {' '.join(cmd)}   # rc {p.returncode}")
+    for line in (p.stdout + p.stderr).strip().splitlines()[-12:]:
+        print("    " + line)
+    return p
+
+
+def rows_of(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+# 1. the groups
+p = run([sys.executable, script, "--tiny", "--list"])
+names = [line.split(":")[0] for line in p.stdout.splitlines()]
+want_groups = ["axial-blades", "axial-none", "axial-seeds", "top-bottom-blades", "top-bottom-none",
+               "top-bottom-seeds", "front-back-blades", "front-back-none"]
+T.check(p.returncode == 0 and names == want_groups, f"--list names the groups {names}")
+
+# 2. the whole tiny study
+p = run(base)
+if not T.check(p.returncode == 0, f"run-study --tiny: exit code {p.returncode}"):
+    T.fatal("the tiny study did not finish")
+report = os.path.join(out, "report")
+for g in want_groups:
+    for f in ("summary.csv", "summary.md"):
+        T.check(os.path.isfile(os.path.join(out, g, f)), f"{g}/{f} exists")
+
+runs = rows_of(os.path.join(report, "runs.csv"))
+configs = sorted((r["loading"], r["baffle"], int(r["seed"])) for r in runs)
+want = sorted([(l, b, s) for l in ("axial", "top-bottom") for (b, s) in
+               (("0.12", 1), ("0.2", 1), ("none", 1), ("none", 2), ("0.2", 2))] +
+              [("front-back", "0.2", 1), ("front-back", "none", 1)])
+T.check(configs == want, f"runs.csv holds the 12 configurations: {configs}")
+for r in runs:
+    run_dir = os.path.join(out, r["run_dir"])
+    with open(os.path.join(run_dir, "summary.json")) as f:
+        s = json.load(f)
+    rates = {row["index"]: row for row in rows_of(os.path.join(run_dir, "rates.csv"))}
+    label = f"{r['loading']} {r['baffle']} seed {r['seed']}"
+    T.check(int(r["particles"]) == s["particles"] and s["particles"] > 500, f"{label}: particles {r['particles']}")
+    with open(os.path.join(run_dir, "case.toml")) as f:
+        case_text = f.read()
+    T.check(f'loading = "{r["loading"]}"' in case_text and f"seed = {r['seed']}" in case_text,
+            f"{label}: the run's case.toml has its loading and seed")
+    T.check(("enabled = false" in case_text) == (r["baffle"] == "none"), f"{label}: baffle enabled as labelled")
+    for i in ("full", "axial", "radial"):
+        fit = rates[i]
+        if fit["ok"] == "true":
+            T.check(float(r[f"k_{i}"]) == float(fit["k"]), f"{label}: k_{i} = its rates.csv k")
+        else:
+            T.check(r[f"k_{i}"] == "", f"{label}: k_{i} empty for a failed fit")
+    T.check(os.path.isfile(os.path.join(report, "mixing",
+                                        f"{r['loading']}_{'none' if r['baffle'] == 'none' else 'L' + r['baffle']}"
+                                        f"_s{r['seed']}.csv")), f"{label}: mixing curve copied")
+
+rates = rows_of(os.path.join(report, "rates.csv"))
+T.check(len(rates) == 8, f"rates.csv has one row per loading and baffle ({len(rates)})")
+for a in rates:
+    mine = [r for r in runs if r["loading"] == a["loading"] and r["baffle"] == a["baffle"]]
+    T.check(int(a["seeds"]) == len(mine), f"rates.csv {a['loading']} {a['baffle']}: {a['seeds']} seeds")
+    ks = [float(r["k_axial"]) for r in mine if r["k_axial"] != ""]
+    if ks:
+        T.check(math.isclose(float(a["k_axial"]), sum(ks) / len(ks), rel_tol=1e-12, abs_tol=1e-15),
+                f"rates.csv {a['loading']} {a['baffle']}: k_axial is the mean over the seeds")
+    if len(ks) == 2:
+        sd = abs(ks[0] - ks[1]) / math.sqrt(2)
+        T.check(math.isclose(float(a["seed_sd_axial"]), sd, rel_tol=1e-9, abs_tol=1e-15),
+                f"rates.csv {a['loading']} {a['baffle']}: seed_sd_axial is the seeds' standard deviation")
+T.check(os.path.getsize(os.path.join(report, "rates.md")) > 200, "rates.md written")
+if subprocess.run(["sh", "-c", "command -v gnuplot"], capture_output=True).returncode == 0:
+    for png in ("rate_axial.png", "rate_radial.png", "curves_axial.png", "curves_top-bottom.png",
+                "curves_front-back.png"):
+        path = os.path.join(report, png)
+        with open(path, "rb") as f:
+            T.check(f.read(8) == b"\x89PNG\r\n\x1a\n", f"{png} is a PNG")
+
+# 3. again: nothing runs, the same table
+before = T.sha256(os.path.join(report, "runs.csv"))
+p = run(base)
+T.check(p.returncode == 0, f"second run-study: exit code {p.returncode}")
+T.check(p.stderr.count("finished earlier, skipped") == 12, "second run-study: every point skipped")
+T.check(T.sha256(os.path.join(report, "runs.csv")) == before, "second run-study: the same runs.csv")
+
+# 4. a bad definition
+bad = ctx.path("bad.toml")
+with open(bad, "w") as f:
+    f.write('case = "x.toml"\nrevolutions = 1\nblade_lenghts = [0.1]\n')
+p = run([sys.executable, script, "--definition", bad, "--list"])
+T.check(p.returncode == 2 and "blade_lenghts" in p.stderr and bad in p.stderr,
+        f"unknown key refused naming it and the file: {p.stderr.strip()}")
+
+T.finish()
