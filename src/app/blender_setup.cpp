@@ -93,7 +93,16 @@ void add_vessel_walls(const config::CaseConfig& c, BlenderWorld& world, std::vec
   world.free_volume = geometry::free_volume(grids.vessel) - (grids.has_baffle ? geometry::solid_volume(grids.baffle) : 0.0);
   world.closed_form_volume = grids.closed_form_volume;
   world.grid_bytes = geometry::memory_bytes(grids.vessel) + (grids.has_baffle ? geometry::memory_bytes(grids.baffle) : 0);
-  world.model.walls.push_back(rotating_grid_wall(grids.vessel, "vessel", wall_material, true));
+  if (c.blender->vessel_walls == "planes") {
+    // The grid still serves the filling, the free volume and the checks; the
+    // contacts come from the exact face planes (every face a particle
+    // touches, in edges and corners too).
+    int face = 0;
+    for (const geometry::FacePlane& f : geometry::tote_face_planes(c.blender->tote))
+      world.model.walls.push_back(rotating_plane_wall(f, "vessel face " + std::to_string(face++), wall_material));
+  } else {
+    world.model.walls.push_back(rotating_grid_wall(grids.vessel, "vessel", wall_material, true));
+  }
   if (grids.has_baffle) world.model.walls.push_back(rotating_grid_wall(grids.baffle, "baffle", wall_material, false));
   log.push_back("geometry: free volume " + std::to_string(world.free_volume * 1e3) + " L from the grid (closed form " +
                 std::to_string(world.closed_form_volume * 1e3) + " L), spacing " +
@@ -275,6 +284,18 @@ analysis::MixingSample mixing_sample(const std::vector<std::array<double, 3>>& b
   s.axial = analysis::lacey_axial(body, species, axis, centre, cells);
   s.radial = analysis::lacey_radial(body, species, axis, centre, cells);
   return s;
+}
+
+WallInput rotating_plane_wall(const geometry::FacePlane& f, const std::string& name, int material) {
+  WallInput w;
+  w.name = name;
+  w.spec.kind = WallKind::plane;
+  w.spec.material = material;
+  w.spec.rotating = true;
+  w.spec.containment = true;  // behind any face = outside the vessel (the cavity is their intersection)
+  w.spec.point = Vec3{f.point.x(), f.point.y(), f.point.z()};
+  w.spec.normal = Vec3{f.normal.x(), f.normal.y(), f.normal.z()};
+  return w;
 }
 
 WallInput rotating_grid_wall(const geometry::SdfGrid& g, const char* name, int material, bool containment) {

@@ -11,6 +11,7 @@
 #include "config/case_file.hpp"
 #include "model/model.hpp"
 #include "geometry/sdf_grid.hpp"
+#include "geometry/tote_blender.hpp"
 #include "io/snapshots.hpp"
 
 namespace tumble::app {
@@ -39,6 +40,9 @@ BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::st
 
 // A grid wall that turns with the blender body, from a voxelised grid.
 WallInput rotating_grid_wall(const geometry::SdfGrid& g, const char* name, int material, bool containment);
+// A plane wall that turns with the body: one face of the vessel cavity
+// (body frame), containing (behind it is outside the vessel).
+WallInput rotating_plane_wall(const geometry::FacePlane& f, const std::string& name, int material);
 
 // Only the geometry (for `tumble geometry` and for tests).
 struct VesselGrids {

@@ -40,6 +40,7 @@ void read_vessel(const Section& b, BlenderConfig& bc, const CaseConfig& c) {
   bc.revolutions = b.number("revolutions", bc.revolutions, Range::above(0));
   bc.wall_material = b.required_string("wall_material");
   bc.wall_material_index = resolve_material(b, "wall_material", c);
+  bc.vessel_walls = b.choice("vessel_walls", bc.vessel_walls, {"grid", "planes"});
 }
 
 void read_baffle(const Section& root, BlenderConfig& bc, const Section& blender) {

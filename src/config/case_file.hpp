@@ -73,6 +73,11 @@ struct BlenderConfig {
   double revolutions = 5;
   std::string wall_material;                // [[material]] name for the vessel and baffle
   int wall_material_index = 0;              // its index in CaseConfig::materials
+  // How the vessel walls touch the particles: "grid" (one signed-distance
+  // grid: one contact, with the nearest face) or "planes" (the cavity's 10
+  // face planes, exact: a particle in an edge or a corner feels every face
+  // it touches, each with its own normal and tangential history).
+  std::string vessel_walls = "grid";
 
   bool baffle_enabled = true;               // [baffle] enabled
   geometry::BaffleParams baffle;            // defaults: default_baffle_for(tote); validated with validate_fits

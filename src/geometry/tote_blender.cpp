@@ -27,7 +27,14 @@ void validate(const ToteParams& p) {
                      " m): the hopper must narrow downwards");
 }
 
-SolidPtr make_tote_cavity(const ToteParams& p) {
+namespace {
+
+struct CavityMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::vector<int>> faces;
+};
+
+CavityMesh cavity_mesh(const ToteParams& p) {
   validate(p);
   const double w = 0.5 * p.bin_width, a = 0.5 * p.outlet_width;
   std::vector<Eigen::Vector3d> v;
@@ -45,7 +52,29 @@ SolidPtr make_tote_cavity(const ToteParams& p) {
       {0, 1, 2, 3},  {8, 9, 10, 11},
       {0, 1, 5, 4},  {1, 2, 6, 5},   {2, 3, 7, 6},   {3, 0, 4, 7},
       {4, 5, 9, 8},  {5, 6, 10, 9},  {6, 7, 11, 10}, {7, 4, 8, 11}};
-  return make_convex_polyhedron(v, faces);
+  return {v, faces};
+}
+
+}  // namespace
+
+SolidPtr make_tote_cavity(const ToteParams& p) {
+  const CavityMesh m = cavity_mesh(p);
+  return make_convex_polyhedron(m.vertices, m.faces);
+}
+
+std::vector<FacePlane> tote_face_planes(const ToteParams& p) {
+  const CavityMesh m = cavity_mesh(p);
+  Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
+  for (const auto& v : m.vertices) centroid += v;
+  centroid /= static_cast<double>(m.vertices.size());
+  std::vector<FacePlane> planes;
+  for (const auto& f : m.faces) {
+    const Eigen::Vector3d a = m.vertices[f[0]], b = m.vertices[f[1]], c = m.vertices[f[2]];
+    Eigen::Vector3d n = (b - a).cross(c - a).normalized();
+    if (n.dot(centroid - a) < 0.0) n = -n;  // into the cavity (convex: the centroid is inside)
+    planes.push_back({a, n});
+  }
+  return planes;
 }
 
 SolidPtr make_tote_walls(const ToteParams& p) { return make_complement(make_tote_cavity(p)); }

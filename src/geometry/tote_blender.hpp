@@ -6,6 +6,8 @@
 #include "geometry/bounding_box.hpp"
 #include "geometry/solid.hpp"
 
+#include <vector>
+
 namespace tumble::geometry {
 
 // Defaults are the assumed 14-litre vessel (the study gives no dimensions).
@@ -22,6 +24,17 @@ void validate(const ToteParams& p);
 // The free inner volume as a solid (negative inside the cavity). One convex
 // polyhedron of 10 faces, so exact on both sides.
 SolidPtr make_tote_cavity(const ToteParams& p);
+
+// The cavity's 10 face planes (lid, outlet, four bin walls, four hopper
+// walls), each as a point on it and its unit normal into the cavity. The
+// cavity is their intersection, so inside it the distance to the walls is
+// the least of the plane distances, and a sphere in an edge or a corner
+// overlaps each face it touches (the "planes" vessel walls of a case).
+struct FacePlane {
+  Eigen::Vector3d point;
+  Eigen::Vector3d normal;
+};
+std::vector<FacePlane> tote_face_planes(const ToteParams& p);
 
 // The walls: the complement of the cavity, positive in the free volume,
 // negative in (and beyond) the walls. Exact everywhere.

@@ -6,8 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <random>
 
 #include "core/error.hpp"
+#include "geometry/tote_blender.hpp"
 #include "geometry/vessel.hpp"
 #include "geometry_fixtures.hpp"
 
@@ -131,4 +133,32 @@ TEST_CASE("bad geometry parameters give an error naming the parameter", "[geomet
   CHECK_THROWS_WITH(voxelise(*walls, tote_bounds(ToteParams{}), -1e-3, 0.0), Catch::Contains("spacing"));
   CHECK_THROWS_WITH(voxelise(*walls, tote_bounds(ToteParams{}), 1e-3, -1.0), Catch::Contains("margin"));
   CHECK_THROWS_WITH(voxelise(*walls, tote_bounds(ToteParams{}), 1e-6, 0.0), Catch::Contains("2^31"));
+}
+
+TEST_CASE("tote face planes bound the cavity: inside, the least plane distance is the exact wall distance", "[geometry]") {
+  // Independent of the planes' construction: the exact SDF of the walls
+  // (make_tote_walls, positive in the free volume) at random body points.
+  for (const ToteParams t : {ToteParams{}, ToteParams{0.3, 0.1, 0.2, 0.05}}) {
+    const auto planes = tote_face_planes(t);
+    REQUIRE(planes.size() == 10);
+    for (const auto& f : planes) CHECK(f.normal.norm() == Approx(1.0).epsilon(1e-14));
+    const SolidPtr walls = make_tote_walls(t);
+    const BoundingBox box = tote_bounds(t);
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int inside = 0;
+    for (int i = 0; i < 20000; ++i) {
+      const Eigen::Vector3d x = box.lo + (box.hi - box.lo).cwiseProduct(Eigen::Vector3d(u(rng), u(rng), u(rng)));
+      double least = 1e9;
+      for (const auto& f : planes) least = std::min(least, (x - f.point).dot(f.normal));
+      const double exact = walls->distance(x);
+      if (exact > 0) {
+        ++inside;
+        CHECK(least == Approx(exact).margin(1e-12));
+      } else {
+        CHECK(least <= 1e-12);  // outside the cavity: behind at least one face
+      }
+    }
+    CHECK(inside > 5000);
+  }
 }

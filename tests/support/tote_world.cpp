@@ -109,3 +109,19 @@ std::vector<Clearance> exact_clearance(const std::vector<Vec3>& body_points, boo
 }
 
 }  // namespace tumble::test
+
+namespace tumble::test {
+
+std::vector<WallInput> tote_plane_walls() {
+  std::vector<WallInput> walls;
+  int face = 0;
+  for (const geometry::FacePlane& f : geometry::tote_face_planes(tote))
+    walls.push_back(app::rotating_plane_wall(f, "vessel face " + std::to_string(face++), 0));
+  return walls;
+}
+
+ToteSize tote_size() {
+  return {0.5 * tote.bin_width, tote.bin_height, tote.hopper_height, 0.5 * tote.outlet_width};
+}
+
+}  // namespace tumble::test

@@ -33,3 +33,18 @@ struct Clearance {
 std::vector<Clearance> exact_clearance(const std::vector<Vec3>& body_points, bool baffle);
 
 }  // namespace tumble::test
+
+namespace tumble::test {
+
+// The default tote's 10 cavity faces (lid, outlet, four bin walls, four
+// hopper walls) as rotating plane walls, as `vessel_walls = "planes"` builds
+// them (app's rotating_plane_wall), material 0.
+std::vector<WallInput> tote_plane_walls();
+
+// The default tote's half width, bin height and hopper height (m).
+struct ToteSize {
+  double half_width, bin_height, hopper_height, outlet_half_width;
+};
+ToteSize tote_size();
+
+}  // namespace tumble::test

@@ -25,6 +25,9 @@ TEST_CASE("every case file in cases/ reads, explicit ones build, and cases/READM
   for (const auto& entry : std::filesystem::recursive_directory_iterator(dir)) {
     if (!entry.is_regular_file() || entry.path().extension() != ".toml") continue;
     const std::string relative = std::filesystem::relative(entry.path(), dir).generic_string();
+    // cases/study/ holds the study's definition (scripts/run-study reads it;
+    // cli_study_tiny runs it), not a case.
+    if (relative.rfind("study/", 0) == 0) continue;
     INFO(relative);
     CaseConfig c;
     REQUIRE_NOTHROW(c = read_case(entry.path().string()));
