@@ -22,6 +22,7 @@
 #include "app/run_log.hpp"
 #include "app/run_phase.hpp"
 #include "core/error.hpp"
+#include "geometry/exact_surfaces.hpp"
 #include "io/atomic_file.hpp"
 #include "io/provenance.hpp"
 #include "io/snapshots.hpp"
@@ -47,6 +48,39 @@ io::SnapshotFrame make_frame(const HostParticles& h, const std::vector<std::arra
   f.position_body.reserve(3 * body.size());
   for (const auto& p : body) f.position_body.insert(f.position_body.end(), p.begin(), p.end());
   return f;
+}
+
+// The turning surfaces in the body frame, built once from the case.
+struct BodySurface {
+  std::string name;
+  geometry::SurfaceMesh mesh;
+};
+std::vector<BodySurface> body_surfaces(const config::BlenderConfig& b) {
+  std::vector<BodySurface> out{{"vessel", geometry::tote_surface(b.tote)}};
+  if (b.baffle_enabled) out.push_back({"baffle", geometry::baffle_surface(b.baffle)});
+  return out;
+}
+
+// The body's pose and its surfaces at this frame, in the lab frame:
+// x_lab = Rot (x_body - c) + c, as the walls turn (walls/wall_spec.hpp).
+void add_pose(io::SnapshotFrame& f, const std::vector<BodySurface>& surfaces, const BodyMotion& m, double angle) {
+  f.has_pose = true;
+  f.rotation_angle = angle;
+  f.rotation_matrix.clear();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) f.rotation_matrix.push_back(m.rotation.m[r][c]);
+  f.rotation_axis = {m.axis.x, m.axis.y, m.axis.z};
+  f.rotation_centre = {m.centre.x, m.centre.y, m.centre.z};
+  for (const BodySurface& s : surfaces) {
+    io::SnapshotSurface out;
+    out.name = s.name;
+    for (const auto& v : s.mesh.vertices) {
+      const Vec3 lab = m.rotation * (Vec3{v.x(), v.y(), v.z()} - m.centre) + m.centre;
+      out.points.insert(out.points.end(), {lab.x, lab.y, lab.z});
+    }
+    for (const auto& t : s.mesh.triangles) out.triangles.insert(out.triangles.end(), t.begin(), t.end());
+    f.surfaces.push_back(std::move(out));
+  }
 }
 
 // The last revolution this invocation runs to: --stop-after cuts the study short.
@@ -98,6 +132,7 @@ class BlenderRun {
   std::vector<analysis::DriveSample> drive_;
   RotationSchedule rotation_;
   std::optional<io::SnapshotSeries> snapshots_;
+  const std::vector<BodySurface> surfaces_ = body_surfaces(b_);
   const std::chrono::steady_clock::time_point wall_start_ = std::chrono::steady_clock::now();
   const std::string started_ = utc_now();
   long steps_at_start_ = 0;
@@ -320,8 +355,11 @@ void BlenderRun::observe(double n_rev, bool force_all) {
     progress_.drive_csv = analysis::format_drive_series(drive_);
     io::write_file_atomically(paths_.drive(), progress_.drive_csv);
   }
-  if (force_all || events_.snapshot_due(n_rev))
-    snapshots_->append(make_frame(h, body, engine_.time(), n_rev, engine_.step_count()));
+  if (force_all || events_.snapshot_due(n_rev)) {
+    io::SnapshotFrame frame = make_frame(h, body, engine_.time(), n_rev, engine_.step_count());
+    add_pose(frame, surfaces_, engine_.body_motion(), rotation_.angle_at(engine_.time()));
+    snapshots_->append(frame);
+  }
   if (events_.pictures_due(n_rev) > 0) write_pictures(body, h, world_.model.rotation, b_, n_rev, paths_.pictures());
 }
 

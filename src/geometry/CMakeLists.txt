@@ -14,6 +14,7 @@ set(geometry_sources
   canonical_text.cpp
   grid_cache.cpp
   zero_surface.cpp
+  exact_surfaces.cpp
   slice_png.cpp)
 target_sources(tumble_host PRIVATE ${geometry_sources})
 tumble_host_only(${geometry_sources})

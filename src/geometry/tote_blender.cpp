@@ -27,14 +27,7 @@ void validate(const ToteParams& p) {
                      " m): the hopper must narrow downwards");
 }
 
-namespace {
-
-struct CavityMesh {
-  std::vector<Eigen::Vector3d> vertices;
-  std::vector<std::vector<int>> faces;
-};
-
-CavityMesh cavity_mesh(const ToteParams& p) {
+CavityMesh tote_cavity_mesh(const ToteParams& p) {
   validate(p);
   const double w = 0.5 * p.bin_width, a = 0.5 * p.outlet_width;
   std::vector<Eigen::Vector3d> v;
@@ -55,15 +48,13 @@ CavityMesh cavity_mesh(const ToteParams& p) {
   return {v, faces};
 }
 
-}  // namespace
-
 SolidPtr make_tote_cavity(const ToteParams& p) {
-  const CavityMesh m = cavity_mesh(p);
+  const CavityMesh m = tote_cavity_mesh(p);
   return make_convex_polyhedron(m.vertices, m.faces);
 }
 
 std::vector<FacePlane> tote_face_planes(const ToteParams& p) {
-  const CavityMesh m = cavity_mesh(p);
+  const CavityMesh m = tote_cavity_mesh(p);
   Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
   for (const auto& v : m.vertices) centroid += v;
   centroid /= static_cast<double>(m.vertices.size());

@@ -25,8 +25,16 @@ void validate(const ToteParams& p);
 // polyhedron of 10 faces, so exact on both sides.
 SolidPtr make_tote_cavity(const ToteParams& p);
 
-// The cavity's 10 face planes (lid, outlet, four bin walls, four hopper
-// walls), each as a point on it and its unit normal into the cavity. The
+// The cavity as a convex polyhedron: 12 vertices (lid, junction, outlet
+// squares) and 10 faces as vertex loops: lid, outlet, four bin walls, four
+// hopper walls.
+struct CavityMesh {
+  std::vector<Eigen::Vector3d> vertices;
+  std::vector<std::vector<int>> faces;
+};
+CavityMesh tote_cavity_mesh(const ToteParams& p);
+
+// The cavity's 10 face planes, in the order of tote_cavity_mesh's faces each as a point on it and its unit normal into the cavity. The
 // cavity is their intersection, so inside it the distance to the walls is
 // the least of the plane distances, and a sphere in an edge or a corner
 // overlaps each face it touches (the "planes" vessel walls of a case).

@@ -1,6 +1,7 @@
 #include "io/snapshots.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -77,6 +78,19 @@ void check_format(const hdf5::File& f) {
                              format_tag + "\")");
 }
 
+// The surfaces a frame file holds: every surface_<name>_points dataset.
+std::vector<std::string> surface_names_in(const hdf5::File& f) {
+  std::vector<std::string> names;
+  const std::string prefix = "surface_", suffix = "_points";
+  for (const hdf5::DatasetInfo& d : f.datasets()) {
+    const std::string& n = d.name;
+    if (n.size() > prefix.size() + suffix.size() && n.rfind(prefix, 0) == 0 &&
+        n.compare(n.size() - suffix.size(), suffix.size(), suffix) == 0)
+      names.push_back(n.substr(prefix.size(), n.size() - prefix.size() - suffix.size()));
+  }
+  return names;
+}
+
 }  // namespace
 
 void write_snapshot(const std::string& path, const SnapshotFrame& s) {
@@ -87,8 +101,34 @@ void write_snapshot(const std::string& path, const SnapshotFrame& s) {
   check_size(path, "radius", s.radius, s.n);
   check_size(path, "species", s.species, s.n);
   check_size(path, "id", s.id, s.n);
+  if (s.has_pose) {
+    check_size(path, "rotation_matrix", s.rotation_matrix, 9);
+    check_size(path, "rotation_axis", s.rotation_axis, 3);
+    check_size(path, "rotation_centre", s.rotation_centre, 3);
+  }
+  for (const SnapshotSurface& m : s.surfaces) {
+    if (m.name.empty() || !std::all_of(m.name.begin(), m.name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }))
+      throw std::runtime_error("snapshot " + path + ": surface name '" + m.name + "' must be letters, digits and '_'");
+    if (m.points.size() % 3 != 0 || m.triangles.size() % 3 != 0)
+      throw std::runtime_error("snapshot " + path + ": surface '" + m.name + "' points or triangles not in threes");
+    for (int t : m.triangles)
+      if (t < 0 || static_cast<std::size_t>(t) >= m.points.size() / 3)
+        throw std::runtime_error("snapshot " + path + ": surface '" + m.name + "' has a triangle corner out of range");
+  }
   write_via_temporary(path, [&](const std::string& tmp) {
     hdf5::File f = hdf5::File::create(tmp, label_of(path));
+    if (s.has_pose) {
+      f.write_dataset("rotation_matrix", hdf5::Element::float64, {{3, 3}}, s.rotation_matrix.data());
+      f.write_dataset("rotation_axis", hdf5::Element::float64, {{3}}, s.rotation_axis.data());
+      f.write_dataset("rotation_centre", hdf5::Element::float64, {{3}}, s.rotation_centre.data());
+      f.write_attribute("rotation_angle", s.rotation_angle);
+    }
+    for (const SnapshotSurface& m : s.surfaces) {
+      f.write_dataset("surface_" + m.name + "_points", hdf5::Element::float64, vectors(m.points.size() / 3),
+                      m.points.data());
+      f.write_dataset("surface_" + m.name + "_triangles", hdf5::Element::int32, vectors(m.triangles.size() / 3),
+                      m.triangles.data());
+    }
     f.write_dataset("position", hdf5::Element::float64, vectors(s.n), s.position.data());
     f.write_dataset("position_body", hdf5::Element::float64, vectors(s.n), s.position_body.data());
     f.write_dataset("velocity", hdf5::Element::float64, vectors(s.n), s.velocity.data());
@@ -126,6 +166,22 @@ SnapshotFrame read_snapshot(const std::string& path) {
   read("radius", hdf5::Element::float64, scalars(s.n), s.radius);
   read("species", hdf5::Element::int32, scalars(s.n), s.species);
   read("id", hdf5::Element::int64, scalars(s.n), s.id);
+  if (f.has_dataset("rotation_matrix")) {
+    s.has_pose = true;
+    read("rotation_matrix", hdf5::Element::float64, hdf5::Shape{{3, 3}}, s.rotation_matrix);
+    read("rotation_axis", hdf5::Element::float64, hdf5::Shape{{3}}, s.rotation_axis);
+    read("rotation_centre", hdf5::Element::float64, hdf5::Shape{{3}}, s.rotation_centre);
+    s.rotation_angle = f.read_double_attribute("rotation_angle");
+  }
+  for (const std::string& name : surface_names_in(f)) {
+    SnapshotSurface m;
+    m.name = name;
+    const hdf5::Shape pts = f.dataset_info("surface_" + name + "_points").shape;
+    const hdf5::Shape tri = f.dataset_info("surface_" + name + "_triangles").shape;
+    read(("surface_" + name + "_points").c_str(), hdf5::Element::float64, pts, m.points);
+    read(("surface_" + name + "_triangles").c_str(), hdf5::Element::int32, tri, m.triangles);
+    s.surfaces.push_back(std::move(m));
+  }
   return s;
 }
 
@@ -167,8 +223,12 @@ SnapshotSeries SnapshotSeries::reopen(std::string directory, std::string basenam
       stale.push_back(path);
       continue;
     }
-    series.entries_.push_back({found.index, found.name, f.read_double_attribute("time"), step,
-                               static_cast<std::size_t>(f.read_int64_attribute("n"))});
+    std::vector<SurfaceSize> sizes;
+    for (const std::string& name : surface_names_in(f))
+      sizes.push_back({name, f.dataset_info("surface_" + name + "_points").shape.dims.at(0),
+                       f.dataset_info("surface_" + name + "_triangles").shape.dims.at(0)});
+    series.add_entry(found.index, found.name, f.read_double_attribute("time"), step,
+                     static_cast<std::size_t>(f.read_int64_attribute("n")), sizes);
     series.next_index_ = found.index + 1;
   }
   // The .xdmf first, so that a crash between the two steps leaves only
@@ -179,15 +239,44 @@ SnapshotSeries SnapshotSeries::reopen(std::string directory, std::string basenam
 }
 
 void SnapshotSeries::remove(const std::string& directory, const std::string& basename) {
-  for (const std::string& path : list_snapshot_frames(directory, basename)) std::remove(path.c_str());
+  std::vector<std::string> surfaces;
+  for (const std::string& path : list_snapshot_frames(directory, basename)) {
+    try {
+      const hdf5::File f = hdf5::File::open_read(path, label_of(path));
+      for (const std::string& name : surface_names_in(f))
+        if (std::find(surfaces.begin(), surfaces.end(), name) == surfaces.end()) surfaces.push_back(name);
+    } catch (const std::exception&) {
+      // a damaged frame: removed below all the same
+    }
+    std::remove(path.c_str());
+  }
   std::remove((fs::path(directory) / (basename + ".xdmf")).string().c_str());
+  for (const std::string& name : surfaces) std::remove((fs::path(directory) / (name + ".xdmf")).string().c_str());
+}
+
+void SnapshotSeries::add_entry(std::size_t index, const std::string& file, double time, long step, std::size_t n,
+                               const std::vector<SurfaceSize>& sizes) {
+  Entry e{index, file, time, step, n, {}};
+  for (const SurfaceSize& z : sizes) {
+    auto it = std::find(surface_names_.begin(), surface_names_.end(), z.name);
+    if (it == surface_names_.end()) {
+      surface_names_.push_back(z.name);
+      it = surface_names_.end() - 1;
+    }
+    const std::size_t k = static_cast<std::size_t>(it - surface_names_.begin());
+    if (e.surfaces.size() <= k) e.surfaces.resize(k + 1, {0, 0, 0});
+    e.surfaces[k] = {z.points, z.triangles, 1};
+  }
+  entries_.push_back(std::move(e));
 }
 
 std::string SnapshotSeries::append(const SnapshotFrame& frame) {
   const std::string name = frame_file(basename_, next_index_);
   const std::string path = (fs::path(directory_) / name).string();
   write_snapshot(path, frame);
-  entries_.push_back({next_index_, name, frame.time, frame.step, frame.n});
+  std::vector<SurfaceSize> sizes;
+  for (const SnapshotSurface& m : frame.surfaces) sizes.push_back({m.name, m.points.size() / 3, m.triangles.size() / 3});
+  add_entry(next_index_, name, frame.time, frame.step, frame.n, sizes);
   ++next_index_;
   write_xdmf();
   return path;
@@ -205,6 +294,15 @@ void SnapshotSeries::write_xdmf() const {
   std::vector<XdmfFrame> frames;
   for (const Entry& e : entries_) frames.push_back({e.file, e.time, e.n});
   write_file_atomically(xdmf_path(), xdmf_text(basename_, frames));
+  // One series per turning surface, over the frames that hold it.
+  for (std::size_t k = 0; k < surface_names_.size(); ++k) {
+    std::vector<XdmfSurfaceFrame> surface_frames;
+    for (const Entry& e : entries_)
+      if (k < e.surfaces.size() && e.surfaces[k][2])
+        surface_frames.push_back({e.file, e.time, e.surfaces[k][0], e.surfaces[k][1]});
+    write_file_atomically((fs::path(directory_) / (surface_names_[k] + ".xdmf")).string(),
+                          xdmf_surface_text(surface_names_[k], surface_frames));
+  }
 }
 
 }  // namespace tumble::io

@@ -11,13 +11,27 @@
 //   radius float64 [n]; species int32 [n]; id int64 [n]
 //   attributes: time, revolutions (float64), step, n (int64),
 //               format = "tumble snapshot 1" (string)
+// and, in blender runs, the body's pose and the turning surfaces:
+//   rotation_matrix float64 [3, 3] (body -> lab, row-major), rotation_axis,
+//   rotation_centre float64 [3]; attribute rotation_angle (rad, since the
+//   start of the rotation); for each surface S (vessel, baffle):
+//   surface_S_points float64 [m, 3] (lab frame), surface_S_triangles int32
+//   [k, 3]; each surface gets its own S.xdmf series next to <basename>.xdmf.
 #pragma once
+#include <array>
 #include <cstddef>
 #include <limits>
 #include <string>
 #include <vector>
 
 namespace tumble::io {
+
+// A triangle mesh that turns with the body, in the lab frame of the frame.
+struct SnapshotSurface {
+  std::string name;             // letters, digits and '_' only: part of dataset and file names
+  std::vector<double> points;   // m*3, lab frame [m]
+  std::vector<int> triangles;   // k*3, indices into points
+};
 
 struct SnapshotFrame {
   double time = 0;         // simulated time [s]
@@ -31,6 +45,13 @@ struct SnapshotFrame {
   std::vector<double> radius;            // n [m]
   std::vector<int> species;              // n
   std::vector<long long> id;             // n, global particle id
+  // Blender runs: the body's pose at this frame, and its surfaces.
+  bool has_pose = false;
+  double rotation_angle = 0;                // rad
+  std::vector<double> rotation_matrix;      // 9, body -> lab, row-major
+  std::vector<double> rotation_axis;        // 3, unit, lab frame
+  std::vector<double> rotation_centre;      // 3, a point on the axis [m]
+  std::vector<SnapshotSurface> surfaces;
 };
 
 // One frame file, written atomically. Throws, naming the field, if an array
@@ -78,7 +99,14 @@ class SnapshotSeries {
     double time;
     long step;
     std::size_t n;
+    std::vector<std::array<std::size_t, 3>> surfaces;  // per surface index in surface_names_: points, triangles, present
   };
+  struct SurfaceSize {
+    std::string name;
+    std::size_t points, triangles;
+  };
+  void add_entry(std::size_t index, const std::string& file, double time, long step, std::size_t n,
+                 const std::vector<SurfaceSize>& sizes);
   struct Continue {};
   SnapshotSeries(Continue, std::string directory, std::string basename);
   void write_xdmf() const;
@@ -86,6 +114,7 @@ class SnapshotSeries {
   std::string directory_;
   std::string basename_;
   std::vector<Entry> entries_;
+  std::vector<std::string> surface_names_;  // every surface seen in a frame, first seen first
   std::size_t next_index_ = 0;
 };
 

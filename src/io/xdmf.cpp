@@ -86,4 +86,30 @@ std::string xdmf_text(const std::string& series_name, const std::vector<XdmfFram
   return x.str();
 }
 
+std::string xdmf_surface_text(const std::string& name, const std::vector<XdmfSurfaceFrame>& frames) {
+  std::ostringstream x;
+  x << "<?xml version=\"1.0\" ?>\n"
+    << "<!DOCTYPE Xdmf SYSTEM \"Xdmf.dtd\" []>\n"
+    << "<Xdmf Version=\"2.0\">\n"
+    << "  <Domain>\n"
+    << "    <Grid Name=\"" << xml_escaped(name) << "\" GridType=\"Collection\" CollectionType=\"Temporal\">\n";
+  const std::string points = "surface_" + name + "_points", triangles = "surface_" + name + "_triangles";
+  for (const XdmfSurfaceFrame& f : frames) {
+    const std::string file = xml_escaped(f.h5_file);
+    x << "      <Grid Name=\"" << file << "\" GridType=\"Uniform\">\n"
+      << "        <Time Value=\"" << exact(f.time) << "\"/>\n"
+      << "        <Topology TopologyType=\"Triangle\" NumberOfElements=\"" << f.triangles << "\">\n";
+    data_item(x, file, triangles.c_str(), f.triangles, 3, "Int", 4);
+    x << "        </Topology>\n"
+      << "        <Geometry GeometryType=\"XYZ\">\n";
+    data_item(x, file, points.c_str(), f.points, 3, "Float", 8);
+    x << "        </Geometry>\n"
+      << "      </Grid>\n";
+  }
+  x << "    </Grid>\n"
+    << "  </Domain>\n"
+    << "</Xdmf>\n";
+  return x.str();
+}
+
 }  // namespace tumble::io

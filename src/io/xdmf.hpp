@@ -21,4 +21,17 @@ struct XdmfFrame {
 // names are those that write_snapshot puts in every frame.
 std::string xdmf_text(const std::string& series_name, const std::vector<XdmfFrame>& frames);
 
+// One frame of a turning surface: the frame file, its time and the sizes of
+// its surface_<name>_points and surface_<name>_triangles datasets.
+struct XdmfSurfaceFrame {
+  std::string h5_file;
+  double time = 0;
+  std::size_t points = 0, triangles = 0;
+};
+
+// XDMF 2 text of a temporal collection of Triangle grids, the surface
+// `name` of write_snapshot at each frame, so that ParaView shows the vessel
+// turning with the particles of the same frames.
+std::string xdmf_surface_text(const std::string& name, const std::vector<XdmfSurfaceFrame>& frames);
+
 }  // namespace tumble::io

@@ -144,7 +144,9 @@ times, frame_revs, species_by_id, sign = [], [], None, None
 for k, path in enumerate(frames):
     name = os.path.basename(path)
     with h5py.File(path, "r") as f:
-        T.check(set(f.keys()) == set(fields3) | {"radius", "species", "id"}, f"{name}: datasets {sorted(f.keys())}")
+        pose = {"rotation_matrix", "rotation_axis", "rotation_centre", "surface_vessel_points",
+                "surface_vessel_triangles", "surface_baffle_points", "surface_baffle_triangles"}
+        T.check(set(f.keys()) == set(fields3) | {"radius", "species", "id"} | pose, f"{name}: datasets {sorted(f.keys())}")
         n = int(f.attrs["n"])
         T.check(n == n_expected, f"{name}: n = {n} is the case's count {n_expected}")
         T.check(T.attr_text(f.attrs["format"]) == "tumble snapshot 1", f"{name}: format attribute")
@@ -225,6 +227,59 @@ if collection is not None:
             else:
                 ok = False
             T.check(ok, f"XDMF grid {k}: {item.text.strip()} {dims} exists with that shape")
+
+# The turning vessel and baffle: each frame's surfaces are one body-frame
+# mesh turned by the frame's rotation matrix about its centre (the same
+# matrix that turns position_body into position), and vessel.xdmf and
+# baffle.xdmf list them at the particle frames' times.
+body_meshes = {}
+frame_names = [os.path.basename(p) for p in frames]
+for k, name in enumerate(frame_names):
+    with h5py.File(os.path.join(run, "snapshots", name), "r") as f:
+        rot = f["rotation_matrix"][()]
+        centre = f["rotation_centre"][()]
+        T.check(np.abs(rot @ rot.T - np.eye(3)).max() < 1e-12, f"{name}: rotation_matrix is a rotation")
+        err = np.abs((f["position_body"][()] - centre) @ rot.T + centre - f["position"][()]).max()
+        T.check(err < 1e-12, f"{name}: position = rotation_matrix (position_body - centre) + centre ({err:.3g} m)")
+        angle = float(f.attrs["rotation_angle"])
+        cos_angle = (np.trace(rot) - 1) / 2
+        T.check(abs(cos_angle - math.cos(angle)) < 1e-9, f"{name}: rotation_angle {angle:.6f} is the matrix's angle")
+        for surface in ("vessel", "baffle"):
+            pts = f[f"surface_{surface}_points"][()]
+            tri = f[f"surface_{surface}_triangles"][()]
+            body_pts = (pts - centre) @ rot + centre
+            if surface in body_meshes:
+                same = np.abs(body_pts - body_meshes[surface][0]).max() < 1e-12 and \
+                    np.array_equal(tri, body_meshes[surface][1])
+                T.check(same, f"{name}: the {surface} surface is the first frame's, turned")
+            else:
+                body_meshes[surface] = (body_pts, tri)
+            a = np.cross(pts[tri[:, 1]] - pts[tri[:, 0]], pts[tri[:, 2]] - pts[tri[:, 0]])
+            T.check(tri.min() >= 0 and tri.max() < len(pts) and (np.linalg.norm(a, axis=1) > 1e-12).all(),
+                    f"{name}: {surface} triangles index its points and none has zero area ({len(tri)} triangles)")
+# The vessel in the body frame bounds the cavity: the tote's 14.03 L (the
+# divergence theorem over its inward-facing triangles).
+pts, tri = body_meshes.get("vessel", (np.zeros((0, 3)), np.zeros((0, 3), dtype=int)))
+volume = -np.einsum("ij,ij->i", pts[tri[:, 0]], np.cross(pts[tri[:, 1]], pts[tri[:, 2]])).sum() / 6
+T.check(abs(volume - 0.01403125) < 1e-9, f"vessel surface encloses {volume * 1e3:.6f} L (closed form 14.03125 L)")
+for surface in ("vessel", "baffle"):
+    path = os.path.join(run, "snapshots", f"{surface}.xdmf")
+    try:
+        grids = ET.parse(path).getroot().find("Domain/Grid").findall("Grid")
+    except (OSError, ET.ParseError, AttributeError) as e:
+        T.check(False, f"{surface}.xdmf is an XDMF collection ({e})")
+        continue
+    stimes = [float(g.find("Time").get("Value")) for g in grids]
+    T.check(stimes == times, f"{surface}.xdmf times are the particle frames' times")
+    for k, g in enumerate(grids):
+        topo = g.find("Topology")
+        T.check(topo is not None and topo.get("TopologyType") == "Triangle", f"{surface}.xdmf grid {k}: triangles")
+        for item in g.iter("DataItem"):
+            file_name, _, dataset = item.text.strip().partition(":/")
+            dims = tuple(int(v) for v in item.get("Dimensions").split())
+            with h5py.File(os.path.join(run, "snapshots", file_name), "r") as f:
+                T.check(file_name == frame_names[k] and dataset in f and f[dataset].shape == dims,
+                        f"{surface}.xdmf grid {k}: {item.text.strip()} {dims} exists with that shape")
 
 # ---------------------------------------------------------------- checkpoints
 arrays = {"x": 3, "v": 3, "w": 3, "force": 3, "torque": 3, "radius": 1, "material": 1, "species": 1, "id": 1,

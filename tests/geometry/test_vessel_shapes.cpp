@@ -9,6 +9,7 @@
 #include <random>
 
 #include "core/error.hpp"
+#include "geometry/exact_surfaces.hpp"
 #include "geometry/tote_blender.hpp"
 #include "geometry/vessel.hpp"
 #include "geometry_fixtures.hpp"
@@ -161,4 +162,27 @@ TEST_CASE("tote face planes bound the cavity: inside, the least plane distance i
     }
     CHECK(inside > 5000);
   }
+}
+
+TEST_CASE("exact vessel and baffle surfaces: closed forms of their volumes, no zero-area triangle", "[geometry]") {
+  const ToteParams t{};
+  const SurfaceMesh tote = tote_surface(t);
+  CHECK(tote.triangles.size() == 20);
+  // Counter-clockwise seen from inside: the divergence theorem gives minus the volume.
+  CHECK(-enclosed_volume(tote) == Approx(tote_volume_closed_form(t)).epsilon(1e-12));
+  BaffleParams b = default_baffle_for(t);
+  b.blade_length = 0.16;
+  const int segments = 48;
+  const SurfaceMesh baffle = baffle_surface(b, segments);
+  // Closed pieces: the shaft prism (area of the inscribed 48-gon times its
+  // length) and one box per blade (length x width x thickness).
+  const double r = 0.5 * b.shaft_diameter;
+  const double prism = 0.5 * segments * r * r * std::sin(2 * M_PI / segments) * b.shaft_length;
+  const double boxes = b.n_blades * b.blade_length * b.blade_width * b.blade_thickness;
+  CHECK(enclosed_volume(baffle) == Approx(prism + boxes).epsilon(1e-12));
+  for (const SurfaceMesh* m : {&tote, &baffle})
+    for (const auto& tri : m->triangles) {
+      const Eigen::Vector3d a = m->vertices[tri[0]], bb = m->vertices[tri[1]], c = m->vertices[tri[2]];
+      CHECK((bb - a).cross(c - a).norm() > 1e-9);
+    }
 }
