@@ -29,6 +29,9 @@ int main(int argc, char** argv) {
   CLI::App app{"tumble: DEM simulation of granular mixing in tumbling blenders"};
   app.set_version_flag("--version", version);
   app.require_subcommand(1);
+  // --backend and --threads may also come after the subcommand (tumble run CASE --threads 2):
+  // the subcommands, which inherit this, pass options they do not know to the main command.
+  app.fallthrough();
   tumble::app::CommonOptions common;
   common.backend = tumble::default_backend();
   app.add_option("--backend", common.backend, "Kokkos backend: cuda, openmp or serial (must be enabled in this build)");

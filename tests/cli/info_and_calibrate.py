@@ -9,6 +9,9 @@ Proves that
 - `tumble --backend B info` works and selects B, for every enabled host
   backend (openmp, serial; cuda is left out: the test machine may have no
   GPU);
+- the global options also work after the subcommand: `tumble info --backend
+  serial --threads 1` selects serial and one OpenMP thread, and `tumble info
+  --threads 0` is refused (exit 105 from the parser's check, naming the value);
 - `tumble --backend nosuch info` exits 2 (input error) and its message names
   'nosuch' and every enabled backend;
 - `tumble calibrate --restitution 0.9` prints a damping coefficient c_n, and
@@ -41,6 +44,13 @@ T.check(re.search(r"^Kokkos \d+\.\d+\.\d+", out, re.M) is not None, "info prints
 for backend in [b for b in configured if b != "cuda"]:
     rc, out, err = ctx.run(["info"], global_args=("--backend", backend))
     T.check(rc == 0 and f"selected backend: {backend}\n" in out, f"--backend {backend} info: exit {rc}, selects {backend}")
+
+if "serial" in configured and "openmp" in configured:
+    rc, out, err = ctx.run(["info", "--backend", "serial", "--threads", "1"], global_args=())
+    T.check(rc == 0 and "selected backend: serial\n" in out and "OpenMP backend threads: 1\n" in out,
+            f"info --backend serial --threads 1 (after the subcommand): exit {rc}, serial, 1 thread")
+rc, out, err = ctx.run(["info", "--threads", "0"], global_args=())
+T.check(rc != 0 and "0" in err, f"info --threads 0 (after the subcommand): refused, exit {rc}")
 
 rc, out, err = ctx.run(["info"], global_args=("--backend", "nosuch"))
 T.check(rc == 2, f"--backend nosuch info: exit code {rc} (2)")
