@@ -40,9 +40,14 @@ double hertz(double overlap) { return overlap > 0 ? 4.0 / 3.0 * y_star() * std::
 
 // The force the exact faces give a sphere at rest at x (body frame = lab
 // frame, the body not turned): the sum over the faces it overlaps.
+const std::vector<WallInput>& plane_walls() {
+  static const std::vector<WallInput> walls = test::tote_plane_walls();
+  return walls;
+}
+
 Vec3 closed_form_force(Vec3 x) {
   Vec3 f{0, 0, 0};
-  for (const WallInput& w : test::tote_plane_walls()) {
+  for (const WallInput& w : plane_walls()) {
     const double phi = dot(x - w.spec.point, w.spec.normal);
     f += hertz(r - phi) * w.spec.normal;  // pushes along the inward normal
   }
@@ -83,7 +88,7 @@ TEMPLATE_LIST_TEST_CASE("a sphere in an edge and in a corner of the tote feels e
                         tumble::EnabledBackends) {
   const test::ToteSize t = test::tote_size();
   const double d1 = 2e-4, d2 = 1e-4, d3 = 1.5e-4;
-  const auto planes = test::tote_plane_walls();
+  const auto& planes = plane_walls();
   REQUIRE(planes.size() == 10);
 
   // Edge: bin wall x = +w and the lid z = H.
@@ -114,7 +119,7 @@ TEMPLATE_LIST_TEST_CASE("a sphere in an edge and in a corner of the tote feels e
 TEMPLATE_LIST_TEST_CASE("a sphere moved across the bin/hopper junction feels a force without jumps", "[physics]",
                         tumble::EnabledBackends) {
   const test::ToteSize t = test::tote_size();
-  const auto planes = test::tote_plane_walls();
+  const auto& planes = plane_walls();
   // The hopper wall x = a + (w - a) (z + H_h) / H_h below z = 0 leans
   // inwards; its inward normal, and the centre of a sphere at clearance
   // r - delta from it.
