@@ -6,7 +6,8 @@ set(config_test_sources
   case_errors_test.cpp
   case_override_test.cpp
   case_model_test.cpp
-  case_examples_test.cpp)
+  case_examples_test.cpp
+  toml_library_test.cpp)
 target_sources(tumble_tests PRIVATE ${config_test_sources})
 tumble_host_only(${config_test_sources})
 # --- end config --------------------------------------------------------------
