@@ -127,6 +127,9 @@ struct CaseConfig {
   int reorder_every = 10;
 
   std::vector<MaterialConfig> materials;    // [[material]]
+  // [contact] law: "zhou2002" (the study's, SPEC.md section 1) or
+  // "hertz_mindlin_no_slip"; carried into every resolved Interaction.
+  std::string contact_law = "zhou2002";
   InteractionConfig particle_particle;      // [contact.particle_particle]
   InteractionConfig particle_wall;          // [contact.particle_wall]
   std::vector<PairContactConfig> pair_contacts;  // [[contact.pair]]

@@ -159,13 +159,21 @@ void read_contacts(const Section& root, CaseConfig& c) {
     throw InputError((contact ? contact->location_of(which) : root.location_of("contact")) + ": missing table [contact." +
                      which + "] (friction, rolling_friction, restitution or damping)" + why);
   };
+  // [contact] law: the tangential law of every contact (laws/pair_params.hpp).
+  const std::string law =
+      contact ? contact->choice("law", c.contact_law, {"zhou2002", "hertz_mindlin_no_slip"}) : c.contact_law;
+  c.contact_law = law;
+  const laws::ContactLaw chosen =
+      law == "hertz_mindlin_no_slip" ? laws::ContactLaw::hertz_mindlin_no_slip : laws::ContactLaw::zhou2002;
   const std::optional<Section> pp = contact ? contact->table("particle_particle") : std::nullopt;
   if (!pp) missing("particle_particle", "");
   c.particle_particle = read_interaction(*pp);
+  c.particle_particle.resolved.law = chosen;
 
   const std::optional<Section> pw = contact ? contact->table("particle_wall") : std::nullopt;
   if (pw) {
     c.particle_wall = read_interaction(*pw);
+    c.particle_wall.resolved.law = chosen;
   } else if (c.is_blender() || !c.walls.empty()) {
     missing("particle_wall", c.is_blender() ? ": the case has a [blender]" : ": the case has [[wall]] entries");
   } else {

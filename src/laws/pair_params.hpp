@@ -5,6 +5,19 @@
 
 namespace tumble::laws {
 
+// Which tangential law a case's contacts follow ([contact] law, the same for
+// every pair; docs/physics.md section 1 says which published model each is).
+// The normal force, the rolling resistance and the restitution calibration
+// are the same for both.
+enum class ContactLaw : int {
+  // The study's law (SPEC.md section 1; Zhou, Xu, Yu & Zulli 2002): the
+  // simplified Mindlin-Deresiewicz spring whose stiffness falls with slip.
+  zhou2002 = 0,
+  // Hertz-Mindlin "no slip": a linear tangential spring k_t = 8 G* a at
+  // every slip, capped by Coulomb on the total normal force.
+  hertz_mindlin_no_slip = 1,
+};
+
 struct Material {
   double density;        // kg/m3 (unused for a rigid wall)
   double youngs_modulus; // Pa (unused when rigid)
@@ -20,6 +33,7 @@ struct PairParams {
   double mu_r;         // rolling friction coefficient (dimensionless, multiplies R)
   double c_n;          // normal damping coefficient of the non-linear dashpot
   double c_t;          // tangential damping coefficient
+  ContactLaw law = ContactLaw::zhou2002;
 };
 
 // Interaction constants a case gives for a class of contacts (particle-particle
@@ -29,6 +43,7 @@ struct Interaction {
   double mu_r;
   double c_n;
   double c_t;
+  ContactLaw law = ContactLaw::zhou2002;
 };
 
 // Compliances of one body: (1 - nu^2) / Y for the normal, (2 - nu) / G for
@@ -57,6 +72,7 @@ inline PairParams mix(const Material& a, const Material& b, const Interaction& i
   p.mu_r = in.mu_r;
   p.c_n = in.c_n;
   p.c_t = in.c_t;
+  p.law = in.law;
   const double normal = normal_compliance(a) + normal_compliance(b);
   if (!(normal > 0.0)) return p;  // two rigid bodies: never in contact (particles are never rigid)
   p.y_star = 1.0 / normal;

@@ -5,6 +5,7 @@
 
 #include "case_test_support.hpp"
 #include "config/case_file.hpp"
+#include "core/error.hpp"
 #include "laws/restitution.hpp"
 
 using namespace tumble;
@@ -173,4 +174,36 @@ TEST_CASE("a disabled baffle is not fitted into the vessel", "[config][unit]") {
   const std::string text = replaced(small_blender, "[fill]", "[baffle]\nenabled = false\nblade_length = 0.4\n\n[fill]");
   const CaseConfig c = read_case_text(text, "b.toml");
   CHECK_FALSE(c.blender->baffle_enabled);
+}
+
+TEST_CASE("[contact] law chooses the tangential law of every contact class and material pair", "[config][unit]") {
+  // Default: the study's law.
+  const CaseConfig study = read_case_text(two_spheres, "s.toml");
+  CHECK(study.contact_law == "zhou2002");
+  CHECK(study.particle_particle.resolved.law == laws::ContactLaw::zhou2002);
+  // Chosen: carried into both classes and into [[contact.pair]] values
+  // merged from them.
+  const std::string text = replaced(two_spheres, "[contact.particle_particle]",
+                                    "[contact]\nlaw = \"hertz_mindlin_no_slip\"\n\n[contact.particle_particle]") +
+                           "\n[[contact.pair]]\nbetween = [\"glass\", \"glass\"]\nfriction = 0.5\n";
+  const CaseConfig c = read_case_text(text, "n.toml");
+  CHECK(c.contact_law == "hertz_mindlin_no_slip");
+  CHECK(c.particle_particle.resolved.law == laws::ContactLaw::hertz_mindlin_no_slip);
+  CHECK(c.particle_wall.resolved.law == laws::ContactLaw::hertz_mindlin_no_slip);
+  REQUIRE(c.pair_contacts.size() == 1);
+  CHECK(c.pair_contacts[0].resolved.particle_particle.law == laws::ContactLaw::hertz_mindlin_no_slip);
+  CHECK(c.pair_contacts[0].resolved.particle_particle.mu_s == 0.5);
+  // The canonical text keeps the choice.
+  CHECK(read_case_text(c.text, "again.toml").particle_particle.resolved.law ==
+        laws::ContactLaw::hertz_mindlin_no_slip);
+  // An unknown law names its line and the choices.
+  const std::string bad = replaced(text, "hertz_mindlin_no_slip", "hertz_mindlin");
+  try {
+    read_case_text(bad, "bad.toml");
+    FAIL("an unknown law was accepted");
+  } catch (const InputError& e) {
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("bad.toml" + line_tag(bad, "law = ")));
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("zhou2002"));
+    CHECK_THAT(e.what(), Catch::Matchers::Contains("hertz_mindlin_no_slip"));
+  }
 }

@@ -22,80 +22,15 @@
 #include <random>
 #include <utility>
 
+#include "contact_samples.hpp"
 #include "laws/hertz_mindlin.hpp"
 #include "laws/pair_params.hpp"
 
 using namespace tumble;
 using namespace tumble::laws;
+using namespace tumble::test;
 
 namespace {
-
-const double eps = std::numeric_limits<double>::epsilon();
-
-// SPEC.md section 3 beads (Y = 2.16 MPa, nu = 0.3) and the SPEC.md section 1
-// check glass (48 GPa, nu = 0.2).
-const Material soft_glass{2500.0, 2.16e6, 0.30};
-const Material stiff_glass{2800.0, 48e9, 0.20};
-
-double sphere_mass(const Material& m, double r) { return m.density * 4.0 / 3.0 * M_PI * r * r * r; }
-
-// One random contact: geometry, history and constants spread over decades so
-// that the sample holds clipped, sticking, capped and sliding contacts.
-struct RandomContact {
-  PairParams params;
-  ContactGeometry geometry;
-  Vec3 history;
-  double dt;
-};
-
-class ContactSampler {
- public:
-  explicit ContactSampler(unsigned seed) : rng_(seed) {}
-
-  RandomContact next() {
-    RandomContact c;
-    const Material a{2500.0, decade(1e6, 1e11), uniform(0.0, 0.45)};
-    const Material b{2500.0, decade(1e6, 1e11), uniform(0.0, 0.45)};
-    const double mu_s = pick() < 0.05 ? 0.0 : uniform(0.05, 1.0);  // mu_s = 0: the no-stiffness branch
-    const Interaction in{mu_s, uniform(0.0, 0.05), decade(1e-4, 1.0), decade(1e-4, 1.0)};
-    c.params = mix(a, b, in);
-    const double r_i = decade(1e-4, 1e-1), r_j = decade(1e-4, 1e-1);
-    ContactGeometry& g = c.geometry;
-    g.normal = unit();
-    g.overlap = r_i * decade(1e-7, 1e-1);
-    g.r_eff = r_i * r_j / (r_i + r_j);
-    g.m_eff = 1.0 / (1.0 / sphere_mass(a, r_i) + 1.0 / sphere_mass(b, r_j));
-    g.lever = r_i - 0.5 * g.overlap;
-    g.radius = r_i;
-    const double speed = decade(1e-6, 10.0);
-    g.velocity = speed * unit();
-    c.dt = decade(1e-7, 1e-4);
-    const double slip_limit = c.params.mu_s * g.overlap * c.params.slip_factor;
-    const double size = slip_limit > 0.0 ? slip_limit * uniform(0.0, 2.0) : g.overlap * uniform(0.0, 0.1);
-    c.history = pick() < 0.1 ? Vec3{0.0, 0.0, 0.0} : size * unit();
-    return c;
-  }
-
- private:
-  std::mt19937_64 rng_;
-  double pick() { return std::uniform_real_distribution<double>(0.0, 1.0)(rng_); }
-  double uniform(double lo, double hi) { return std::uniform_real_distribution<double>(lo, hi)(rng_); }
-  double decade(double lo, double hi) { return std::exp(uniform(std::log(lo), std::log(hi))); }
-  Vec3 unit() {
-    std::normal_distribution<double> gauss;
-    for (;;) {
-      const Vec3 v{gauss(rng_), gauss(rng_), gauss(rng_)};
-      const double l = norm(v);
-      if (l > 1e-3) return (1.0 / l) * v;
-    }
-  }
-};
-
-bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
-bool same_bits(Vec3 a, Vec3 b) { return same_bits(a.x, b.x) && same_bits(a.y, b.y) && same_bits(a.z, b.z); }
-// Exact IEEE equality per component (so +0 == -0: a history reset to zero
-// is the same contact state whatever the sign of its zeros).
-bool exactly_equal(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
 // The contact regimes, judged from the formulas of docs/physics.md
 // sections 3-4 written out here rather than taken from the law.
@@ -176,7 +111,14 @@ TEST_CASE("the contact law is bitwise odd in (n, V, delta_t) and mix is symmetri
     const Material a{1000.0, modulus(rng), ratio(rng)}, b{3000.0, modulus(rng), ratio(rng)};
     const Interaction in{0.3, 0.01, 0.1, 0.2};
     const PairParams ab = mix(a, b, in), ba = mix(b, a, in);
-    REQUIRE(std::memcmp(&ab, &ba, sizeof ab) == 0);
+    // Field by field: a bit compare of the struct would read its padding.
+    REQUIRE(same_bits(ab.y_star, ba.y_star));
+    REQUIRE(same_bits(ab.slip_factor, ba.slip_factor));
+    REQUIRE(same_bits(ab.mu_s, ba.mu_s));
+    REQUIRE(same_bits(ab.mu_r, ba.mu_r));
+    REQUIRE(same_bits(ab.c_n, ba.c_n));
+    REQUIRE(same_bits(ab.c_t, ba.c_t));
+    REQUIRE(ab.law == ba.law);
   }
 }
 

@@ -1,0 +1,145 @@
+// Hertz-Mindlin "no slip" ([contact] law = "hertz_mindlin_no_slip") in
+// simulated contacts on every backend, against closed forms; each also runs
+// the study's law, so the test fails if the choice does not reach the
+// kernels:
+//  - a sphere resting on a rigid plane under gravity, its contact point
+//    set moving by a small tangential speed, rocks with
+//    omega^2 = k_t (1/m + R^2/I) = (7/2) k_t / m, k_t = 8 G* sqrt(R delta_0),
+//    delta_0 the Hertz static overlap (m g = (4/3) Y* sqrt(R) delta_0^1.5),
+//    at any amplitude below sliding (a linear spring); the study's law,
+//    with the same initial stiffness, softens and rocks slower at 0.5 of
+//    the sliding amplitude;
+//  - an oblique impact that slides throughout gives a tangential impulse of
+//    exactly mu_s times the normal one (Coulomb on the total normal force),
+//    dv_t = -mu_s dv_n and dw = (5/2) mu_s dv_n / R; the study's law caps
+//    at mu_s min(F_cn, F_n) and gives less.
+#include <catch2/catch.hpp>
+#include <cmath>
+
+#include "integration/simulation.hpp"
+#include "support/scenarios.hpp"
+#include "tumble/backend_list.hpp"
+
+using namespace tumble;
+
+namespace {
+
+laws::Material rigid_plane() {
+  laws::Material m{};
+  m.rigid = true;
+  return m;
+}
+
+Model on_plane(const laws::Material& mat, const laws::Interaction& in, double r, double dt, Vec3 gravity) {
+  Model model;
+  model.particle_materials = {mat};
+  model.wall_materials = {rigid_plane()};
+  model.particle_particle = in;
+  model.particle_wall = in;
+  model.gravity = gravity;
+  model.dt = dt;
+  model.skin = 0.01 * r;
+  model.walls = {test::plane({0, 0, 0}, {0, 0, 1}, "floor")};
+  return model;
+}
+
+struct Rocking {
+  double period;            // measured, from the contact point's speed
+  double expected;          // 2 pi / omega of the linear spring
+};
+
+// The sphere at its static overlap, at rest but for a tangential speed of
+// its centre chosen so that the contact point's amplitude is `share` of the
+// no-slip sliding displacement mu_s m g / k_t.
+template <class Backend>
+Rocking rocking(laws::ContactLaw law, double share) {
+  const laws::Material glass = test::soft_glass();
+  const double r = 0.005, g = 9.81, mu = 0.3;
+  const double m = test::sphere_mass(glass, r), inertia = 0.4 * m * r * r;
+  const double y_star = glass.youngs_modulus / (1.0 - glass.poisson_ratio * glass.poisson_ratio);
+  const double shear = glass.youngs_modulus / (2.0 * (1.0 + glass.poisson_ratio));
+  const double g_star = shear / (2.0 - glass.poisson_ratio);  // rigid plane: 1/G* = (2 - nu)/G
+  const double delta_0 = std::pow(m * g / (4.0 / 3.0 * y_star * std::sqrt(r)), 2.0 / 3.0);
+  const double k_t = 8.0 * g_star * std::sqrt(r * delta_0);
+  const double omega = std::sqrt(k_t * (1.0 / m + r * r / inertia));
+  const double period = 2.0 * M_PI / omega;
+  const double speed = share * mu * m * g / k_t * omega;
+  // No tangential damping: the undamped frequency is the closed form.
+  const laws::Interaction in{mu, 0.0, laws::damping_from_restitution(0.5), 0.0, law};
+  Model model = on_plane(glass, in, r, period / 2000.0, {0, 0, -g});
+  model.particles = {test::sphere({0, 0, r - delta_0}, {speed, 0, 0}, r)};
+  Simulation<Backend> sim(model);
+  // Contact-point speed u' = v_x - R w_y (the contact point is at -R z).
+  double previous = speed, first = -1.0, last = -1.0;
+  int crossings = 0;
+  const int every = 5;
+  for (int k = 0; k < 2000 * 4 / every; ++k) {
+    sim.run_steps(every);
+    const HostParticles h = sim.download();
+    const double u = h.v[0] - r * h.w[1];
+    if (previous > 0.0 && u <= 0.0) {
+      const double t = (sim.step_count() - every * u / (u - previous)) * model.dt;
+      if (first < 0.0) first = t;
+      last = t;
+      ++crossings;
+    }
+    previous = u;
+  }
+  REQUIRE(crossings >= 3);
+  return {(last - first) / (crossings - 1), period};
+}
+
+struct Slide {
+  double dv_t, dv_n, dw;  // changes of v_x, v_z and w_y over the impact
+};
+
+template <class Backend>
+Slide sliding_impact(laws::ContactLaw law, double mu) {
+  const laws::Material aluminium{2700.0, 70e9, 0.33};
+  const double r = 0.1, v_n = 0.2;
+  const double m = test::sphere_mass(aluminium, r);
+  const double y_star = aluminium.youngs_modulus / (1.0 - aluminium.poisson_ratio * aluminium.poisson_ratio);
+  const double duration = test::hertz_closed_form(y_star, r, m, v_n).duration;
+  const laws::Interaction in{mu, 0.0, laws::damping_from_restitution(0.5), laws::damping_from_restitution(0.5), law};
+  Model model = on_plane(aluminium, in, r, duration / 4000.0, {0, 0, 0});
+  // The contact point's tangential speed 2 m/s falls by (7/2) mu (1 + e) v_n
+  // = 0.32 m/s at most: it slides throughout.
+  model.particles = {test::sphere({0, 0, r}, {2.0, 0.0, -v_n}, r)};
+  Simulation<Backend> sim(model);
+  const HostParticles before = sim.download();
+  sim.run_steps(static_cast<long>(1.3 * duration / model.dt));
+  const HostParticles after = sim.download();
+  REQUIRE(after.v[2] > 0.0);  // it has bounced
+  REQUIRE(after.x[2] > r);    // and left
+  return {after.v[0] - before.v[0], after.v[2] - before.v[2], after.w[1] - before.w[1]};
+}
+
+}  // namespace
+
+TEMPLATE_LIST_TEST_CASE("no slip: a sphere rocking on a plane has the Mindlin frequency at any amplitude",
+                        "[physics]", tumble::EnabledBackends) {
+  // Sampling every 5 of 2000 steps a period, with linear interpolation of
+  // the crossings. Measured 2026-12-17 on Serial and OpenMP: 4.1e-7 short at
+  // both amplitudes; the study's law 4.1 % long at 0.5.
+  for (double share : {0.05, 0.5}) {
+    const Rocking no_slip = rocking<TestType>(laws::ContactLaw::hertz_mindlin_no_slip, share);
+    CAPTURE(share, no_slip.period, no_slip.expected, no_slip.period / no_slip.expected - 1.0);
+    CHECK(no_slip.period == Approx(no_slip.expected).epsilon(1e-5));
+  }
+  const Rocking study = rocking<TestType>(laws::ContactLaw::zhou2002, 0.5);
+  CAPTURE(study.period / study.expected);
+  CHECK(study.period > 1.01 * study.expected);
+}
+
+TEMPLATE_LIST_TEST_CASE("no slip: a sliding impact's tangential impulse is exactly mu_s times the normal one",
+                        "[physics]", tumble::EnabledBackends) {
+  const double mu = 0.3, r = 0.1;
+  const Slide s = sliding_impact<TestType>(laws::ContactLaw::hertz_mindlin_no_slip, mu);
+  CAPTURE(s.dv_t, s.dv_n, s.dw);
+  CHECK(s.dv_t == Approx(-mu * s.dv_n).epsilon(1e-9));
+  CHECK(s.dw == Approx(2.5 * mu * s.dv_n / r).epsilon(1e-9));
+  // Measured 2026-12-17: the study's law gives 0.759 of the Coulomb impulse.
+  const Slide study = sliding_impact<TestType>(laws::ContactLaw::zhou2002, mu);
+  CAPTURE(study.dv_t / (-mu * study.dv_n));
+  CHECK(-study.dv_t < 0.99 * mu * study.dv_n);
+}
