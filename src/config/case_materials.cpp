@@ -26,7 +26,12 @@ DampingConfig read_damping(const Section& s) {
   return d;
 }
 
-InteractionConfig read_interaction(const Section& s) {
+// The normal law whose damping `restitution` is calibrated for.
+laws::NormalLaw normal_law_of(laws::ContactLaw law) {
+  return law == laws::ContactLaw::linear_spring_dashpot ? laws::NormalLaw::linear : laws::NormalLaw::hertz;
+}
+
+InteractionConfig read_interaction(const Section& s, laws::ContactLaw law) {
   InteractionConfig in;
   in.friction = s.required_number("friction", Range::at_least(0));
   in.rolling_friction = s.required_number("rolling_friction", Range::at_least(0));
@@ -39,8 +44,8 @@ InteractionConfig read_interaction(const Section& s) {
   }
   // The calibration integrates the contact ODE, so e -> c_n holds for the
   // force law exactly as the kernels apply it (laws/restitution.hpp).
-  const double c_n = d.damping ? *d.damping : laws::damping_from_restitution(*d.restitution);
-  in.resolved = {in.friction, in.rolling_friction, c_n, d.tangential_damping.value_or(c_n)};
+  const double c_n = d.damping ? *d.damping : laws::damping_from_restitution(*d.restitution, normal_law_of(law));
+  in.resolved = {in.friction, in.rolling_friction, c_n, d.tangential_damping.value_or(c_n), law};
   return in;
 }
 
@@ -108,11 +113,12 @@ namespace {
 // place; c_t follows a new c_n unless given, as in a class table.
 laws::Interaction merged(const InteractionConfig& cls, const PairContactConfig& pc) {
   laws::Interaction in = cls.resolved;
+  const laws::NormalLaw law = normal_law_of(in.law);
   if (pc.friction) in.mu_s = *pc.friction;
   if (pc.rolling_friction) in.mu_r = *pc.rolling_friction;
   const DampingConfig& d = pc;
   if (d.restitution || d.damping) {
-    in.c_n = d.damping ? *d.damping : laws::damping_from_restitution(*d.restitution);
+    in.c_n = d.damping ? *d.damping : laws::damping_from_restitution(*d.restitution, law);
     in.c_t = d.tangential_damping.value_or(in.c_n);
   } else if (d.tangential_damping) {
     in.c_t = *d.tangential_damping;
@@ -159,21 +165,39 @@ void read_contacts(const Section& root, CaseConfig& c) {
     throw InputError((contact ? contact->location_of(which) : root.location_of("contact")) + ": missing table [contact." +
                      which + "] (friction, rolling_friction, restitution or damping)" + why);
   };
-  // [contact] law: the tangential law of every contact (laws/pair_params.hpp).
-  const std::string law =
-      contact ? contact->choice("law", c.contact_law, {"zhou2002", "hertz_mindlin_no_slip"}) : c.contact_law;
-  c.contact_law = law;
-  const laws::ContactLaw chosen =
-      law == "hertz_mindlin_no_slip" ? laws::ContactLaw::hertz_mindlin_no_slip : laws::ContactLaw::zhou2002;
+  // [contact] law: the law of every contact (laws/pair_params.hpp), read
+  // first: the restitution of the tables below is calibrated for it.
+  c.contact_law = contact ? contact->choice("law", c.contact_law,
+                                            {"zhou2002", "hertz_mindlin_no_slip", "linear_spring_dashpot"})
+                          : c.contact_law;
+  const laws::ContactLaw law = c.contact_law == "hertz_mindlin_no_slip"   ? laws::ContactLaw::hertz_mindlin_no_slip
+                               : c.contact_law == "linear_spring_dashpot" ? laws::ContactLaw::linear_spring_dashpot
+                                                                          : laws::ContactLaw::zhou2002;
+  // The linear law's stiffnesses; the Hertz laws take theirs from the
+  // materials, and a stiffness given for them would suggest it mattered.
+  double k_n = 0.0, k_t = 0.0;
+  if (law == laws::ContactLaw::linear_spring_dashpot) {
+    k_n = contact->required_number("normal_stiffness", Range::above(0));
+    k_t = contact->number("tangential_stiffness", 2.0 / 7.0 * k_n, Range::at_least(0));
+  } else if (contact) {
+    for (const char* key : {"normal_stiffness", "tangential_stiffness"})
+      if (contact->has(key))
+        contact->fail(key, "only the law \"linear_spring_dashpot\" has a stiffness; the law \"" + c.contact_law +
+                               "\" takes its stiffness from the materials");
+  }
+  const auto with_stiffness = [&](InteractionConfig& in) {
+    in.resolved.k_n = k_n;
+    in.resolved.k_t = k_t;
+  };
   const std::optional<Section> pp = contact ? contact->table("particle_particle") : std::nullopt;
   if (!pp) missing("particle_particle", "");
-  c.particle_particle = read_interaction(*pp);
-  c.particle_particle.resolved.law = chosen;
+  c.particle_particle = read_interaction(*pp, law);
+  with_stiffness(c.particle_particle);
 
   const std::optional<Section> pw = contact ? contact->table("particle_wall") : std::nullopt;
   if (pw) {
-    c.particle_wall = read_interaction(*pw);
-    c.particle_wall.resolved.law = chosen;
+    c.particle_wall = read_interaction(*pw, law);
+    with_stiffness(c.particle_wall);
   } else if (c.is_blender() || !c.walls.empty()) {
     missing("particle_wall", c.is_blender() ? ": the case has a [blender]" : ": the case has [[wall]] entries");
   } else {

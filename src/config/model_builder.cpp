@@ -64,6 +64,18 @@ laws::TimeStepLimits case_time_step_limits(const CaseConfig& c) {
       out.hertz = std::min(out.hertz, laws::hertz_contact_time(u.min_radius, mass, y_star, c.characteristic_speed));
     }
   }
+  if (c.contact_law == "linear_spring_dashpot") {
+    // The linear law's contact time does not depend on the speed or the
+    // moduli: the shortest is that of the lightest pair, two of the smallest
+    // particles (m* = m / 2; against a wall m* = m).
+    double contact = inf;
+    for (const UsedMaterial& u : particle_materials_in_use(c)) {
+      const laws::Material& m = c.materials[static_cast<std::size_t>(u.index)].m;
+      const double mass = m.density * 4.0 / 3.0 * M_PI * u.min_radius * u.min_radius * u.min_radius;
+      contact = std::min(contact, laws::linear_contact_time(0.5 * mass, c.particle_particle.resolved.k_n));
+    }
+    return laws::limits_from_times(out.rayleigh, contact, case_damping(c), laws::NormalLaw::linear);
+  }
   return laws::limits_from_times(out.rayleigh, out.hertz, case_damping(c));
 }
 
@@ -84,7 +96,8 @@ std::vector<MaterialPairContact> material_pair_contacts(const CaseConfig& c) {
 
 std::string case_time_step_warning(const CaseConfig& c) {
   if (!c.time_step) return {};
-  const std::string w = laws::restitution_warning(*c.time_step, case_time_step_limits(c), case_damping(c));
+  const laws::TimeStepLimits limits = case_time_step_limits(c);
+  const std::string w = laws::restitution_warning(*c.time_step, limits, case_damping(c), limits.law);
   return w.empty() ? w : c.sources("simulation.time_step") + ": " + w;
 }
 

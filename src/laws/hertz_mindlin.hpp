@@ -1,12 +1,14 @@
 // laws/hertz_mindlin: the complete contact law, composed of the normal,
-// tangential and rolling parts; the tangential part is the case's choice
-// (PairParams::law: the study's Zhou 2002 spring, or Hertz-Mindlin no slip).
+// tangential and rolling parts, in the law the case chose (PairParams::law:
+// the study's Zhou 2002 law, Hertz-Mindlin no slip, or the linear
+// spring-dashpot).
 // The contact loops (contacts/, walls/) call contact_response() and never
 // look inside it. The law is one per case, so the branch goes the same way
 // for every pair of a kernel (no divergence on the GPU).
 #pragma once
 #include "core/host_device.hpp"
 #include "core/vec3.hpp"
+#include "laws/linear_spring_dashpot.hpp"
 #include "laws/no_slip_tangential.hpp"
 #include "laws/normal_force.hpp"
 #include "laws/pair_params.hpp"
@@ -37,12 +39,19 @@ TUMBLE_HD ContactResponse contact_response(const PairParams& p, const ContactGeo
                                            Vec3& delta_t) {
   const double approach = dot(g.velocity, g.normal);
   const Vec3 v_t = g.velocity - approach * g.normal;
-  const NormalForce fn = hertz_normal(p, g.overlap, approach, g.r_eff, g.m_eff);
   delta_t = project_history(delta_t, g.normal);
-  rescale_history_for_loading(g.overlap, g.overlap_before, delta_t);
-  const Vec3 f_t = p.law == ContactLaw::hertz_mindlin_no_slip
-                       ? no_slip_tangential(p, fn.total, g.overlap, g.r_eff, g.m_eff, v_t, dt, delta_t)
-                       : mindlin_tangential(p, fn.elastic, fn.total, g.overlap, g.m_eff, v_t, dt, delta_t);
+  NormalForce fn;
+  Vec3 f_t;
+  if (p.law == ContactLaw::linear_spring_dashpot) {
+    fn = linear_normal(p, g.overlap, approach, g.m_eff);
+    f_t = linear_tangential(p, fn.total, g.m_eff, v_t, dt, delta_t);
+  } else {
+    fn = hertz_normal(p, g.overlap, approach, g.r_eff, g.m_eff);
+    rescale_history_for_loading(g.overlap, g.overlap_before, delta_t);
+    f_t = p.law == ContactLaw::hertz_mindlin_no_slip
+              ? no_slip_tangential(p, fn.total, g.overlap, g.r_eff, g.m_eff, v_t, dt, delta_t)
+              : mindlin_tangential(p, fn.elastic, fn.total, g.overlap, g.m_eff, v_t, dt, delta_t);
+  }
   ContactResponse r;
   r.force = f_t - fn.total * g.normal;
   r.torque = cross(g.lever * g.normal, f_t);

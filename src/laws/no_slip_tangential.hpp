@@ -40,14 +40,16 @@ TUMBLE_HD double no_slip_stiffness(const PairParams& p, double overlap, double r
   return 2.0 * p.y_star / p.slip_factor * std::sqrt(r_eff * overlap);
 }
 
-// Updates delta_t (already projected and rescaled) by V_t dt and returns the
+// A linear tangential spring k_t and dashpot 2 c_t sqrt(m* k_t) capped by
+// Coulomb at mu_s f_n, shared by the no-slip law and the linear law
+// (linear_spring_dashpot.hpp): updates delta_t (already projected, and
+// rescaled where k_t depends on the overlap) by V_t dt and returns the
 // tangential force on the particle whose relative contact-point velocity is
 // v_t; f_n is the total (damped, clipped) normal force.
-TUMBLE_HD Vec3 no_slip_tangential(const PairParams& p, double f_n, double overlap, double r_eff, double m_eff,
-                                  Vec3 v_t, double dt, Vec3& delta_t) {
+TUMBLE_HD Vec3 coulomb_spring_tangential(double k_t, double mu_s, double c_t, double f_n, double m_eff, Vec3 v_t,
+                                         double dt, Vec3& delta_t) {
   delta_t += dt * v_t;
-  const double k_t = no_slip_stiffness(p, overlap, r_eff);
-  const double friction_limit = p.mu_s * f_n;
+  const double friction_limit = mu_s * f_n;
   if (!(k_t > 0.0) || !(friction_limit > 0.0)) {
     delta_t = Vec3{0.0, 0.0, 0.0};
     return Vec3{0.0, 0.0, 0.0};
@@ -60,10 +62,17 @@ TUMBLE_HD Vec3 no_slip_tangential(const PairParams& p, double f_n, double overla
     delta_t = scale * delta_t;
     return -k_t * delta_t;
   }
-  Vec3 force = -k_t * delta_t - 2.0 * p.c_t * std::sqrt(m_eff * k_t) * v_t;
+  Vec3 force = -k_t * delta_t - 2.0 * c_t * std::sqrt(m_eff * k_t) * v_t;
   const double magnitude2 = norm2(force);
   if (magnitude2 > friction_limit * friction_limit) force = (friction_limit / std::sqrt(magnitude2)) * force;
   return force;
+}
+
+// The no-slip law: Mindlin's stiffness at the current overlap.
+TUMBLE_HD Vec3 no_slip_tangential(const PairParams& p, double f_n, double overlap, double r_eff, double m_eff,
+                                  Vec3 v_t, double dt, Vec3& delta_t) {
+  return coulomb_spring_tangential(no_slip_stiffness(p, overlap, r_eff), p.mu_s, p.c_t, f_n, m_eff, v_t, dt,
+                                   delta_t);
 }
 
 }  // namespace tumble::laws

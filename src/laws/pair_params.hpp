@@ -5,10 +5,11 @@
 
 namespace tumble::laws {
 
-// Which tangential law a case's contacts follow ([contact] law, the same for
-// every pair; docs/physics.md section 1 says which published model each is).
-// The normal force, the rolling resistance and the restitution calibration
-// are the same for both.
+// Which law a case's contacts follow ([contact] law, the same for every
+// pair; docs/physics.md sections 3 and 4 say which published model each is).
+// The two Hertz laws share the normal force and its restitution
+// calibration and differ in the tangential part; the linear law replaces
+// both parts.
 enum class ContactLaw : int {
   // The study's law (SPEC.md section 1; Zhou, Xu, Yu & Zulli 2002): the
   // simplified Mindlin-Deresiewicz spring whose stiffness falls with slip.
@@ -16,6 +17,10 @@ enum class ContactLaw : int {
   // Hertz-Mindlin "no slip": a linear tangential spring k_t = 8 G* a at
   // every slip, capped by Coulomb on the total normal force.
   hertz_mindlin_no_slip = 1,
+  // Linear spring-dashpot (Cundall & Strack 1979): constant normal and
+  // tangential stiffnesses k_n, k_t given by the case, linear dashpots,
+  // Coulomb on the total normal force. For comparison runs.
+  linear_spring_dashpot = 2,
 };
 
 struct Material {
@@ -31,9 +36,11 @@ struct PairParams {
   double slip_factor;  // Y* / (4 G*): delta_t,max = mu_s delta_n slip_factor (Mindlin; see mix)
   double mu_s;         // sliding friction coefficient
   double mu_r;         // rolling friction coefficient (dimensionless, multiplies R)
-  double c_n;          // normal damping coefficient of the non-linear dashpot
-  double c_t;          // tangential damping coefficient
+  double c_n;          // normal damping coefficient of the non-linear dashpot (the linear law: damping ratio)
+  double c_t;          // tangential damping coefficient (the linear law: tangential damping ratio)
   ContactLaw law = ContactLaw::zhou2002;
+  double k_n = 0.0;    // N/m, the linear law's normal stiffness (unused by the Hertz laws)
+  double k_t = 0.0;    // N/m, the linear law's tangential stiffness
 };
 
 // Interaction constants a case gives for a class of contacts (particle-particle
@@ -44,6 +51,8 @@ struct Interaction {
   double c_n;
   double c_t;
   ContactLaw law = ContactLaw::zhou2002;
+  double k_n = 0.0;  // the linear law's stiffnesses, N/m
+  double k_t = 0.0;
 };
 
 // Compliances of one body: (1 - nu^2) / Y for the normal, (2 - nu) / G for
@@ -73,6 +82,8 @@ inline PairParams mix(const Material& a, const Material& b, const Interaction& i
   p.c_n = in.c_n;
   p.c_t = in.c_t;
   p.law = in.law;
+  p.k_n = in.k_n;
+  p.k_t = in.k_t;
   const double normal = normal_compliance(a) + normal_compliance(b);
   if (!(normal > 0.0)) return p;  // two rigid bodies: never in contact (particles are never rigid)
   p.y_star = 1.0 / normal;

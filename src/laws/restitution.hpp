@@ -7,9 +7,17 @@
 // C = c_n sqrt(6 m* Y*) R*^(1/4), becomes
 //     s'' = -max(s^1.5 + sqrt(4.5) c_n s^0.25 s', 0),  s(0) = 0, s'(0) = 1,
 // free of m*, R*, Y* and v0: e depends on c_n alone (SPEC.md section 1).
+//
+// The linear spring-dashpot (laws/linear_spring_dashpot.hpp) with damping
+// ratio zeta: x = X s, t = T tau, T = sqrt(m* / k_n), X = v0 T give
+//     s'' = -max(s + 2 zeta s', 0),
+// e depends on zeta alone; the undamped contact lasts pi. Each function
+// takes the normal law; "c_n" is then zeta.
 #pragma once
 
 namespace tumble::laws {
+
+enum class NormalLaw { hertz, linear };
 
 struct ImpactSolution {
   double restitution;    // e = -s'(end)
@@ -18,12 +26,13 @@ struct ImpactSolution {
 };
 
 // Solves the dimensionless impact for damping coefficient c_n >= 0.
-ImpactSolution dimensionless_impact(double c_n);
+ImpactSolution dimensionless_impact(double c_n, NormalLaw law = NormalLaw::hertz);
 
-double restitution_from_damping(double c_n);
+double restitution_from_damping(double c_n, NormalLaw law = NormalLaw::hertz);
 
-// Inverse by bisection; e must lie in [0.01, 1]. Accurate to ~1e-7 in e.
-double damping_from_restitution(double e);
+// Inverse by bisection; e must lie in [0.01, 1]. Accurate to ~1e-10 in e
+// (the linear law against its closed form, tests/unit/law_choice_test.cpp).
+double damping_from_restitution(double e, NormalLaw law = NormalLaw::hertz);
 
 // The restitution the engine's integrator (integration/velocity_verlet:
 // kick, drift, force at the half-step velocity, kick) gives with `steps`
@@ -32,11 +41,11 @@ double damping_from_restitution(double e);
 // Why: the dashpot is evaluated with half-step velocities, and at low e it
 // acts over a few steps only, so a step fine enough for the spring can
 // still miss e (e = 0.2 came out 1.4 % low at 44 steps per contact).
-double restitution_step_error(double c_n, double steps);
+double restitution_step_error(double c_n, double steps, NormalLaw law = NormalLaw::hertz);
 
 // The fewest steps per undamped contact duration (>= `at_least`) that keep
 // restitution_step_error(c_n, steps) <= tolerance; found by doubling and
 // bisection, the error falling with the step.
-double steps_for_restitution(double c_n, double tolerance, double at_least);
+double steps_for_restitution(double c_n, double tolerance, double at_least, NormalLaw law = NormalLaw::hertz);
 
 }  // namespace tumble::laws

@@ -1,5 +1,5 @@
 // Random contacts for the plain-number tests of the contact laws
-// (contact_law_test.cpp, no_slip_law_test.cpp): geometry, history and
+// (contact_law_test.cpp, law_choice_test.cpp): geometry, history and
 // constants spread over decades, and exact comparisons of results.
 #pragma once
 #include <cmath>
@@ -41,7 +41,11 @@ class ContactSampler {
     const Material a{2500.0, decade(1e6, 1e11), uniform(0.0, 0.45)};
     const Material b{2500.0, decade(1e6, 1e11), uniform(0.0, 0.45)};
     const double mu_s = pick() < 0.05 ? 0.0 : uniform(0.05, 1.0);  // mu_s = 0: the no-stiffness branch
-    const Interaction in{mu_s, uniform(0.0, 0.05), decade(1e-4, 1.0), decade(1e-4, 1.0), law_};
+    Interaction in{mu_s, uniform(0.0, 0.05), decade(1e-4, 1.0), decade(1e-4, 1.0), law_};
+    if (law_ == ContactLaw::linear_spring_dashpot) {
+      in.k_n = decade(1e1, 1e8);  // N/m
+      in.k_t = in.k_n * uniform(0.0, 1.0);
+    }
     c.params = mix(a, b, in);
     const double r_i = decade(1e-4, 1e-1), r_j = decade(1e-4, 1e-1);
     ContactGeometry& g = c.geometry;

@@ -1,7 +1,7 @@
-// Hertz-Mindlin "no slip" ([contact] law = "hertz_mindlin_no_slip") in
-// simulated contacts on every backend, against closed forms; each also runs
-// the study's law, so the test fails if the choice does not reach the
-// kernels:
+// The laws a case may choose besides the study's ([contact] law), in
+// simulated contacts on every backend, against closed forms; the no-slip
+// checks also run the study's law, so the test fails if the choice does not
+// reach the kernels. Hertz-Mindlin "no slip":
 //  - a sphere resting on a rigid plane under gravity, its contact point
 //    set moving by a small tangential speed, rocks with
 //    omega^2 = k_t (1/m + R^2/I) = (7/2) k_t / m, k_t = 8 G* sqrt(R delta_0),
@@ -13,6 +13,12 @@
 //    exactly mu_s times the normal one (Coulomb on the total normal force),
 //    dv_t = -mu_s dv_n and dw = (5/2) mu_s dv_n / R; the study's law caps
 //    at mu_s min(F_cn, F_n) and gives less.
+// The linear spring-dashpot:
+//  - a head-on impact on a rigid plane: the force lasts t* sqrt(m / k_n)
+//    and e = -s'(t*) of the clipped damped oscillator (closed form, as in
+//    tests/unit/law_choice_test.cpp), the undamped one pi sqrt(m / k_n)
+//    with e = 1;
+//  - the rocking sphere with k_t = (2/7) k_n: omega^2 = (7/2) k_t / m = k_n / m.
 #include <catch2/catch.hpp>
 #include <cmath>
 
@@ -51,6 +57,9 @@ struct Rocking {
 // The sphere at its static overlap, at rest but for a tangential speed of
 // its centre chosen so that the contact point's amplitude is `share` of the
 // no-slip sliding displacement mu_s m g / k_t.
+// The linear law's stiffness here: a static overlap like soft glass's.
+constexpr double linear_k_n = 1000.0;  // N/m
+
 template <class Backend>
 Rocking rocking(laws::ContactLaw law, double share) {
   const laws::Material glass = test::soft_glass();
@@ -59,13 +68,18 @@ Rocking rocking(laws::ContactLaw law, double share) {
   const double y_star = glass.youngs_modulus / (1.0 - glass.poisson_ratio * glass.poisson_ratio);
   const double shear = glass.youngs_modulus / (2.0 * (1.0 + glass.poisson_ratio));
   const double g_star = shear / (2.0 - glass.poisson_ratio);  // rigid plane: 1/G* = (2 - nu)/G
-  const double delta_0 = std::pow(m * g / (4.0 / 3.0 * y_star * std::sqrt(r)), 2.0 / 3.0);
-  const double k_t = 8.0 * g_star * std::sqrt(r * delta_0);
+  const bool linear = law == laws::ContactLaw::linear_spring_dashpot;
+  const double delta_0 =
+      linear ? m * g / linear_k_n : std::pow(m * g / (4.0 / 3.0 * y_star * std::sqrt(r)), 2.0 / 3.0);
+  const double k_t = linear ? 2.0 / 7.0 * linear_k_n : 8.0 * g_star * std::sqrt(r * delta_0);
   const double omega = std::sqrt(k_t * (1.0 / m + r * r / inertia));
   const double period = 2.0 * M_PI / omega;
   const double speed = share * mu * m * g / k_t * omega;
   // No tangential damping: the undamped frequency is the closed form.
-  const laws::Interaction in{mu, 0.0, laws::damping_from_restitution(0.5), 0.0, law};
+  const laws::NormalLaw normal = linear ? laws::NormalLaw::linear : laws::NormalLaw::hertz;
+  laws::Interaction in{mu, 0.0, laws::damping_from_restitution(0.5, normal), 0.0, law};
+  in.k_n = linear ? linear_k_n : 0.0;
+  in.k_t = linear ? k_t : 0.0;
   Model model = on_plane(glass, in, r, period / 2000.0, {0, 0, -g});
   model.particles = {test::sphere({0, 0, r - delta_0}, {speed, 0, 0}, r)};
   Simulation<Backend> sim(model);
@@ -142,4 +156,69 @@ TEMPLATE_LIST_TEST_CASE("no slip: a sliding impact's tangential impulse is exact
   const Slide study = sliding_impact<TestType>(laws::ContactLaw::zhou2002, mu);
   CAPTURE(study.dv_t / (-mu * study.dv_n));
   CHECK(-study.dv_t < 0.99 * mu * study.dv_n);
+}
+
+namespace {
+
+// The clipped linear impact in closed form (see tests/unit/law_choice_test):
+// the force ends at w t* = pi - atan2(2 zeta w, 1 - 2 zeta^2), e = -s'(t*).
+struct LinearImpact {
+  double restitution, force_duration;  // e; the force's duration in units of sqrt(m*/k_n)
+};
+LinearImpact linear_closed_form(double zeta) {
+  const double w = std::sqrt(1.0 - zeta * zeta);
+  const double t = (M_PI - std::atan2(2.0 * zeta * w, 1.0 - 2.0 * zeta * zeta)) / w;
+  return {-std::exp(-zeta * t) * (std::cos(w * t) - zeta / w * std::sin(w * t)), t};
+}
+
+struct Bounce {
+  double restitution, force_duration, time_unit;
+};
+
+template <class Backend>
+Bounce linear_bounce(double zeta) {
+  const laws::Material aluminium{2700.0, 70e9, 0.33};
+  const double r = 0.1, v_n = 0.2, k_n = 1e6;
+  const double m = test::sphere_mass(aluminium, r);
+  const double unit = std::sqrt(m / k_n);
+  laws::Interaction in{0.3, 0.0, zeta, zeta, laws::ContactLaw::linear_spring_dashpot};
+  in.k_n = k_n;
+  in.k_t = 2.0 / 7.0 * k_n;
+  Model model = on_plane(aluminium, in, r, M_PI * unit / 4000.0, {0, 0, 0});
+  model.particles = {test::sphere({0, 0, r + 0.25 * model.dt * v_n}, {0.0, 0.0, -v_n}, r)};
+  Simulation<Backend> sim(model);
+  long pushing = 0;
+  for (long k = 0; k < 6000; ++k) {
+    sim.run_steps(1);
+    if (sim.download().force[2] > 0.0) ++pushing;
+  }
+  const HostParticles after = sim.download();
+  REQUIRE(after.x[2] > r);  // it has left
+  return {after.v[2] / v_n, pushing * model.dt, unit};
+}
+
+}  // namespace
+
+TEMPLATE_LIST_TEST_CASE("linear: a head-on impact lasts and rebounds as the clipped damped oscillator",
+                        "[physics]", tumble::EnabledBackends) {
+  // 4000 steps per undamped contact: the force's duration is counted in
+  // whole steps (1/4000 of it), the restitution is Verlet's to O(dt^2) with
+  // the dashpot at half-step velocities (first order in dt, about 1e-4 of
+  // e at zeta = 0.3 here).
+  for (double zeta : {0.0, 0.3}) {
+    const Bounce b = linear_bounce<TestType>(zeta);
+    const LinearImpact exact = linear_closed_form(zeta);
+    CAPTURE(zeta, b.restitution, exact.restitution, b.force_duration / b.time_unit, exact.force_duration);
+    CHECK(b.restitution == Approx(exact.restitution).epsilon(1e-3));
+    CHECK(b.force_duration / b.time_unit == Approx(exact.force_duration).epsilon(1e-3));
+  }
+}
+
+TEMPLATE_LIST_TEST_CASE("linear: a sphere rocking on a plane has omega^2 = (7/2) k_t / m", "[physics]",
+                        tumble::EnabledBackends) {
+  for (double share : {0.05, 0.5}) {
+    const Rocking linear = rocking<TestType>(laws::ContactLaw::linear_spring_dashpot, share);
+    CAPTURE(share, linear.period, linear.expected, linear.period / linear.expected - 1.0);
+    CHECK(linear.period == Approx(linear.expected).epsilon(1e-5));
+  }
 }

@@ -1,6 +1,9 @@
-// The Hertz-Mindlin "no slip" tangential law ([contact] law =
-// "hertz_mindlin_no_slip", laws/no_slip_tangential.hpp) on plain numbers,
-// each property against a closed form written out here:
+// The laws a case may choose besides the study's ([contact] law), on plain
+// numbers, each property against a closed form written out here. The
+// linear spring-dashpot (laws/linear_spring_dashpot.hpp): antisymmetry, its
+// normal force and Coulomb spring, the restitution calibration against the
+// clipped damped oscillator, no history rescale. The Hertz-Mindlin
+// "no slip" tangential law (laws/no_slip_tangential.hpp):
 //  - antisymmetry: F(n, V, delta_t) == -F(-n, -V, -delta_t) bit for bit;
 //  - sticking: F_t = -8 G* a delta_t - 2 c_t sqrt(m* k_t) V_t, with G* from
 //    the two materials' shear moduli directly (Johnson 1985, eq. 7.31), not
@@ -22,6 +25,7 @@
 #include "contact_samples.hpp"
 #include "laws/hertz_mindlin.hpp"
 #include "laws/no_slip_tangential.hpp"
+#include "laws/restitution.hpp"
 
 using namespace tumble;
 using namespace tumble::laws;
@@ -50,13 +54,19 @@ std::pair<double, double> normal_parts(const PairParams& p, const ContactGeometr
   return {f_cn, f_dn};
 }
 
+// The linear law's normal parts (laws/linear_spring_dashpot.hpp).
+std::pair<double, double> linear_normal_parts(const PairParams& p, const ContactGeometry& g) {
+  return {p.k_n * g.overlap, 2.0 * p.c_n * std::sqrt(g.m_eff * p.k_n) * dot(g.velocity, g.normal)};
+}
+
 }  // namespace
 
-TEST_CASE("no slip: the law is bitwise odd in (n, V, delta_t)", "[unit]") {
-  ContactSampler sample(5, ContactLaw::hertz_mindlin_no_slip);
+TEST_CASE("no slip and linear: the law is bitwise odd in (n, V, delta_t)", "[unit]") {
+  for (const ContactLaw law : {ContactLaw::hertz_mindlin_no_slip, ContactLaw::linear_spring_dashpot}) {
+  ContactSampler sample(5, law);
   for (int k = 0; k < 20000; ++k) {
     const RandomContact c = sample.next();
-    REQUIRE(c.params.law == ContactLaw::hertz_mindlin_no_slip);
+    REQUIRE(c.params.law == law);
     Vec3 d1 = c.history, d2 = -1.0 * c.history;
     ContactGeometry flipped = c.geometry;
     flipped.normal = -1.0 * c.geometry.normal;
@@ -70,18 +80,23 @@ TEST_CASE("no slip: the law is bitwise odd in (n, V, delta_t)", "[unit]") {
     REQUIRE(exactly_equal(r1.torque, r2.torque));
     REQUIRE(r1.normal == r2.normal);
   }
+  }
 }
 
-TEST_CASE("no slip: a sticking contact is Mindlin's linear spring and dashpot, a sliding one Coulomb on F_n",
-          "[unit]") {
-  ContactSampler sample(17, ContactLaw::hertz_mindlin_no_slip);
+namespace {
+
+// Random contacts of a law with a linear tangential spring (no slip: k_t =
+// 8 G* a; linear: the case's k_t), each regime against the formulas.
+void check_spring_regimes(ContactLaw law, unsigned seed) {
+  ContactSampler sample(seed, law);
+  const bool linear = law == ContactLaw::linear_spring_dashpot;
   int sticking = 0, sliding = 0, capped = 0;
   for (int k = 0; k < 20000; ++k) {
     const RandomContact c = sample.next();
     const PairParams& p = c.params;
     const ContactGeometry& g = c.geometry;
     const Vec3 n = g.normal;
-    const auto [f_cn, f_dn] = normal_parts(p, g);
+    const auto [f_cn, f_dn] = linear ? linear_normal_parts(p, g) : normal_parts(p, g);
     // The history as the law sees it before the increment: turned into the
     // tangent plane with its length kept (no rescale: overlap_before = 0).
     Vec3 in_plane = c.history - dot(c.history, n) * n;
@@ -91,7 +106,7 @@ TEST_CASE("no slip: a sticking contact is Mindlin's linear spring and dashpot, a
     // k_t from the sampled moduli is not available here (the sampler keeps
     // only the mixed pair); 2 Y* / slip_factor a is checked against the
     // materials in the next test.
-    const double k_t = 2.0 * p.y_star / p.slip_factor * std::sqrt(g.r_eff * g.overlap);
+    const double k_t = linear ? p.k_t : 2.0 * p.y_star / p.slip_factor * std::sqrt(g.r_eff * g.overlap);
     Vec3 d = c.history;
     const ContactResponse resp = contact_response(p, g, c.dt, d);
     const Vec3 f_t = resp.force + resp.normal * n;
@@ -131,10 +146,22 @@ TEST_CASE("no slip: a sticking contact is Mindlin's linear spring and dashpot, a
       }
     }
   }
-  CAPTURE(sticking, sliding, capped);
+  CAPTURE(linear, sticking, sliding, capped);
   CHECK(sticking > 1000);
   CHECK(sliding > 1000);
   CHECK(capped > 100);
+}
+
+}  // namespace
+
+TEST_CASE("no slip: a sticking contact is Mindlin's linear spring and dashpot, a sliding one Coulomb on F_n",
+          "[unit]") {
+  check_spring_regimes(ContactLaw::hertz_mindlin_no_slip, 17);
+}
+
+TEST_CASE("linear: F_n = max(k_n delta + 2 zeta_n sqrt(m* k_n) V_n, 0); the tangential spring k_t with Coulomb on F_n",
+          "[unit]") {
+  check_spring_regimes(ContactLaw::linear_spring_dashpot, 23);
 }
 
 TEST_CASE("no slip: k_t = 8 G* a of the mixed shear moduli, and the study's law's initial slope", "[unit]") {
@@ -247,4 +274,64 @@ TEST_CASE("no slip: the history rescale on loading never raises the stored energ
       if (ratio < 1.0) CHECK(d.x == l0);
     }
   }
+}
+
+namespace {
+
+// The clipped linear impact in closed form (units of T = sqrt(m*/k_n) and
+// v0): s = exp(-zeta t) sin(w t) / w, w = sqrt(1 - zeta^2), until the force
+// s + 2 zeta s' first reaches zero, at w t* = pi - atan2(2 zeta w,
+// 1 - 2 zeta^2); from there the bodies part at constant speed, so
+// e = -s'(t*) (Schwager & Poeschel 2007). Underdamped zeta < 1 only.
+struct LinearImpact {
+  double restitution, force_duration;
+};
+LinearImpact linear_closed_form(double zeta) {
+  const double w = std::sqrt(1.0 - zeta * zeta);
+  const double t = (M_PI - std::atan2(2.0 * zeta * w, 1.0 - 2.0 * zeta * zeta)) / w;
+  const double speed = std::exp(-zeta * t) * (std::cos(w * t) - zeta / w * std::sin(w * t));
+  return {-speed, t};
+}
+
+}  // namespace
+
+TEST_CASE("linear: the restitution calibration matches the clipped damped oscillator in closed form", "[unit]") {
+  // laws/restitution integrates s'' = -max(s + 2 zeta s', 0) numerically;
+  // the closed form is independent of it. The contact ends at s = 0, after
+  // the force has ended at t*: the duration is longer than t* for zeta > 0.
+  CHECK(dimensionless_impact(0.0, NormalLaw::linear).duration == Approx(M_PI).epsilon(1e-6));
+  CHECK(dimensionless_impact(0.0, NormalLaw::linear).max_overlap == Approx(1.0).epsilon(1e-8));
+  CHECK(restitution_from_damping(0.0, NormalLaw::linear) == Approx(1.0).epsilon(1e-8));
+  for (double zeta : {0.01, 0.05, 0.2, 0.5, 0.7, 0.9, 0.99}) {
+    const LinearImpact exact = linear_closed_form(zeta);
+    const double e = restitution_from_damping(zeta, NormalLaw::linear);
+    CAPTURE(zeta, e, exact.restitution);
+    CHECK(e == Approx(exact.restitution).epsilon(1e-9));
+    CHECK(dimensionless_impact(zeta, NormalLaw::linear).duration >= exact.force_duration);
+    // The inverse returns zeta.
+    CHECK(damping_from_restitution(exact.restitution, NormalLaw::linear) == Approx(zeta).epsilon(1e-8));
+  }
+  // The unclipped oscillator's exp(-pi zeta / w) is not the answer: the
+  // clip makes e larger (the attractive end of the dashpot is cut off).
+  const double zeta = 0.3;
+  CHECK(restitution_from_damping(zeta, NormalLaw::linear) >
+        1.01 * std::exp(-M_PI * zeta / std::sqrt(1.0 - zeta * zeta)));
+  // The whole range a case may ask for is reachable.
+  CHECK(restitution_from_damping(damping_from_restitution(0.01, NormalLaw::linear), NormalLaw::linear) ==
+        Approx(0.01).epsilon(1e-5));
+}
+
+TEST_CASE("linear: the tangential history is not rescaled on loading (the stiffness does not change)", "[unit]") {
+  const Material glass{2500.0, 2.16e6, 0.30};
+  Interaction in{0.4, 0.0, 0.0, 0.0, ContactLaw::linear_spring_dashpot};
+  in.k_n = 1e5;
+  in.k_t = 2.0 / 7.0 * in.k_n;
+  const PairParams p = mix(glass, glass, in);
+  ContactGeometry g{{0, 0, 1}, 2e-5, {0, 0, 0}, 0.002, 3e-4, 0.002, 0.002};
+  g.overlap_before = 1e-5;  // loading
+  Vec3 d{1e-7, 0, 0};
+  const ContactResponse r = contact_response(p, g, 1e-6, d);
+  CHECK(d.x == 1e-7);
+  CHECK(r.force.x == Approx(-in.k_t * 1e-7).epsilon(1e-14));
+  CHECK(r.normal == Approx(in.k_n * 2e-5).epsilon(1e-14));
 }
