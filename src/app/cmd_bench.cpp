@@ -182,7 +182,7 @@ std::string rows_json(const std::vector<Row>& rows, const BenchOptions& o) {
   return out.dump(2) + "\n";
 }
 
-int run_bench(const BenchOptions& o) {
+int run_bench(const BenchOptions& o, bool quiet) {
   std::vector<std::string> backends = o.backends;
   if (backends.empty()) backends = enabled_backends();
   for (const auto& b : backends) require_backend(b);
@@ -197,8 +197,9 @@ int run_bench(const BenchOptions& o) {
     if (c.blender->count) c.blender->fill_fraction.reset();
     std::vector<std::string> log;
     const BlenderWorld world = make_blender_world(c, log);
-    std::cerr << "tumble bench: " << size.label << ": " << world.model.particles.size() << " particles, settling "
-              << o.settle << " s on " << backends.front() << "\n";
+    if (!quiet)
+      std::cerr << "tumble bench: " << size.label << ": " << world.model.particles.size() << " particles, settling "
+                << o.settle << " s on " << backends.front() << "\n";
     SimulationCheckpoint settled;
     {
       const std::unique_ptr<Engine> e = make_engine(backends.front(), world.model);
@@ -207,7 +208,7 @@ int run_bench(const BenchOptions& o) {
     }
     for (const auto& b : backends) {
       rows.push_back(time_backend(b, world, settled, o, size.label));
-      std::cerr << "tumble bench: " << b << ": " << rows.back().rate << " particle-steps/s\n";
+      if (!quiet) std::cerr << "tumble bench: " << b << ": " << rows.back().rate << " particle-steps/s\n";
     }
   }
   print_table(rows);
@@ -235,7 +236,7 @@ Command register_bench(CLI::App& app) {
   cmd->add_option("--steps", o.steps, "timed steps per backend (default 2000)");
   cmd->add_option("--phase-steps", o.phase_steps, "fenced steps for the time split (default 200)");
   cmd->add_option("--json", o.json_path, "also write the table as JSON to this file");
-  return {cmd, [](const CommonOptions&) { return run_bench(bench_options); }};
+  return {cmd, [](const CommonOptions& common) { return run_bench(bench_options, common.quiet); }};
 }
 
 }  // namespace tumble::app

@@ -135,7 +135,11 @@ Command register_run(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--stop-after", run_options.stop_after_revolutions, "checkpoint and stop after this many revolutions");
   cmd->add_flag("--quiet", run_options.quiet, "no progress lines");
-  return {cmd, [](const CommonOptions& common) { return run_case(run_options, common.backend); }};
+  return {cmd, [](const CommonOptions& common) {
+            RunOptions o = run_options;
+            o.quiet = o.quiet || common.quiet;  // tumble --quiet run ... as well as tumble run ... --quiet
+            return run_case(o, common.backend);
+          }};
 }
 
 }  // namespace tumble::app

@@ -91,10 +91,13 @@ void check_finished_point(const RunPaths& paths, const std::string& name, const 
 // Skips a finished run (run_sweep has checked that it ran this point's
 // case), resumes a checkpointed one, sets an incomplete one aside and
 // starts it again.
-void run_or_resume(RunOptions run, const std::string& name, const std::string& backend) {
+// With --quiet only the note that a folder was moved aside is printed (it
+// tells where a user's files went).
+void run_or_resume(RunOptions run, const std::string& name, const std::string& backend, bool quiet) {
+  run.quiet = quiet;
   const RunPaths paths{run.out_dir};
   if (file_exists(paths.done_marker())) {
-    std::fprintf(stderr, "tumble sweep: %s finished earlier, skipped (same case)\n", name.c_str());
+    if (!quiet) std::fprintf(stderr, "tumble sweep: %s finished earlier, skipped (same case)\n", name.c_str());
     return;
   }
   if (file_exists(paths.checkpoint())) {
@@ -104,7 +107,7 @@ void run_or_resume(RunOptions run, const std::string& name, const std::string& b
     std::filesystem::rename(run.out_dir, aside);
     std::fprintf(stderr, "tumble sweep: %s had no checkpoint; moved to %s and started again\n", name.c_str(), aside.c_str());
   }
-  std::fprintf(stderr, "tumble sweep: run %s%s\n", name.c_str(), run.resume ? " (resuming)" : "");
+  if (!quiet) std::fprintf(stderr, "tumble sweep: run %s%s\n", name.c_str(), run.resume ? " (resuming)" : "");
   run_case(run, backend);
 }
 
@@ -280,7 +283,7 @@ int run_sweep(const CommonOptions& common) {
     ++summary.total;
     std::string name;
     const RunOptions run = combination_run(o, axes, index, root, name);
-    run_or_resume(run, name, common.backend);
+    run_or_resume(run, name, common.backend, common.quiet);
     stop_run_log();  // the sweep's own lines stay out of the point's run.log
     if (file_exists(RunPaths{run.out_dir}.rates())) summary.add(axes, index, run.out_dir, name);
   } while (next_combination(index, axes));

@@ -11,6 +11,7 @@ namespace tumble::app {
 struct CommonOptions {
   std::string backend;
   int threads = 0;  // 0: Kokkos' default (all cores)
+  bool quiet = false;  // --quiet: no progress lines or notes on stderr; results and errors still printed
 };
 
 // Initialises Kokkos for the chosen backend and thread count, finalises on exit.

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   common.backend = tumble::default_backend();
   app.add_option("--backend", common.backend, "Kokkos backend: cuda, openmp or serial (must be enabled in this build)");
   app.add_option("--threads", common.threads, "host threads for the OpenMP backend (default: all cores)")->check(tumble::app::thread_count());
+  app.add_flag("--quiet", common.quiet, "no progress lines or notes on stderr (results, warnings and errors are still printed)");
 
   auto* info = app.add_subcommand("info", "version, Kokkos configuration, backends, devices, threads");
   tumble::app::register_commands(app, common);

@@ -14,6 +14,8 @@ Proves that
   the floor in (0, 1];
 - the settled bed is shared: both backends report the same particle count
   for a size;
+- `--quiet` (after the subcommand) leaves stderr without the progress
+  lines and stdout with the same table shape;
 - bad input is refused: an unknown backend (exit 2, message names it), a
   non-blender case (exit 2), --steps 0 (exit 2); and no JSON file is written
   on refusal.
@@ -63,6 +65,13 @@ for r in jrows:
 for n in (150, 300):
     counts = {r["backend"]: r["particles"] for r in jrows if r["size"].startswith(str(n))}
     T.check(set(counts) == set(backends), f"size {n}: every backend timed ({sorted(counts)})")
+
+T.check("tumble bench:" in err, "without --quiet the progress lines are on stderr")
+rc, out, err = ctx.run(["bench", T.TINY_BLENDER, "--backend", backends[0], "--particles", "150", "--settle", "0.01",
+                        "--steps", "10", "--phase-steps", "5", "--quiet", *ctx.blender_args()])
+quiet_rows = [line for line in out.splitlines() if line.startswith("| ") and not line.startswith("| backend")]
+T.check(rc == 0 and len(quiet_rows) == 1, f"bench --quiet: exit {rc}, {len(quiet_rows)} row")
+T.check("tumble bench:" not in err, f"bench --quiet: no progress lines on stderr ({err.strip()[:200]!r})")
 
 refused_json = ctx.path("refused.json")
 for what, extra, needle in (

@@ -19,9 +19,14 @@ Proves that
   1e-6 (the two directions of laws/restitution are inverse); the same for
   e = 0.5; the table that `tumble calibrate` prints has the same c_n at 0.90
   (to its 6 decimals); and c_n decreases as e increases;
-- `tumble calibrate --restitution 1.5` is refused (non-zero exit code).
+- `tumble calibrate --restitution 1.5` is refused (non-zero exit code);
+- every subcommand's --help lists the global options;
+- `tumble calibrate --restitution 0.5 --law linear_spring_dashpot` prints
+  the damping ratio that gives e = 0.5 in the clipped damped oscillator's
+  closed form; an unknown --law is refused.
 """
 import os
+import math
 import re
 
 import clitest as T
@@ -51,6 +56,12 @@ if "serial" in configured and "openmp" in configured:
             f"info --backend serial --threads 1 (after the subcommand): exit {rc}, serial, 1 thread")
 rc, out, err = ctx.run(["info", "--threads", "0"], global_args=())
 T.check(rc != 0 and "0" in err, f"info --threads 0 (after the subcommand): refused, exit {rc}")
+
+# Every subcommand's --help names the global options, which work after it.
+for sub in ("info", "run", "sweep", "analyze", "geometry", "calibrate", "bench"):
+    rc, out, err = ctx.run([sub, "--help"], global_args=())
+    T.check(rc == 0 and all(o in out for o in ("--backend", "--threads", "--quiet")),
+            f"{sub} --help: exit {rc}, lists --backend, --threads and --quiet")
 
 rc, out, err = ctx.run(["info"], global_args=("--backend", "nosuch"))
 T.check(rc == 2, f"--backend nosuch info: exit code {rc} (2)")
@@ -86,6 +97,20 @@ table = calibrate([])
 m = re.search(r"^\s*0\.90\s+" + number + r"\s*$", table, re.M)
 T.check(m is not None and "0.9" in c_of and abs(float(m.group(1)) - c_of["0.9"]) <= 5e-7,
         f"the table's c_n at 0.90 ({m.group(1) if m else None}) is the one --restitution 0.9 printed")
+
+# The linear law's damping ratio: e = 0.5 against the clipped damped
+# oscillator in closed form (docs/physics.md section 3), independent of the
+# program: the force ends at w t* = pi - atan2(2 z w, 1 - 2 z^2), e = -s'(t*).
+out = calibrate(["--restitution", "0.5", "--law", "linear_spring_dashpot"])
+m = re.search(r"restitution 0\.5 -> zeta " + number, out)
+if T.check(m is not None, "calibrate --law linear_spring_dashpot prints 'restitution 0.5 -> zeta ...'"):
+    z = float(m.group(1))
+    w = math.sqrt(1 - z * z)
+    t = (math.pi - math.atan2(2 * z * w, 1 - 2 * z * z)) / w
+    e = -math.exp(-z * t) * (math.cos(w * t) - z / w * math.sin(w * t))
+    T.check(abs(e - 0.5) < 1e-6, f"zeta {z} gives e = {e} in closed form (0.5)")
+rc, out, err = ctx.run(["calibrate", "--law", "hooke"])
+T.check(rc != 0 and "hooke" in err, f"calibrate --law hooke: refused naming it (exit {rc})")
 
 rc, out, err = ctx.run(["calibrate", "--restitution", "1.5"])
 T.check(rc != 0, f"calibrate --restitution 1.5: refused (exit code {rc})")
