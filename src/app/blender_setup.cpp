@@ -8,6 +8,7 @@
 #include <numeric>
 #include <random>
 
+#include "app/interrupt.hpp"
 #include "app/memory_check.hpp"
 #include "config/case_reader.hpp"
 #include "config/model_builder.hpp"
@@ -64,9 +65,17 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
   // The tote walls and the baffle are separate walls, each with its own
   // contact: a particle in the gap between a blade end and a wall touches both.
   const geometry::SolidPtr walls = geometry::make_tote_walls(b.tote);
-  out.vessel = geometry::load_or_build_grid(b.grid_cache, "vessel\n" + geometry::canonical_text(b.tote), h, [&] {
-    return geometry::voxelise(*walls, geometry::tote_bounds(b.tote), h, 5 * h);
-  });
+  const auto note = [&](const char* what, const geometry::CachedGrid& g) {
+    if (!g.rejected.empty()) out.cache_notes.push_back(std::string(what) + " grid: cache file not used (" + g.rejected + ")");
+    out.cache_notes.push_back(std::string(what) + " grid: " + (g.built ? "built and saved to " : "read from ") + g.path +
+                              " (" + format_number("%.1f", geometry::memory_bytes(g.grid) / 1048576.0) + " MiB in memory)");
+  };
+  geometry::CachedGrid vessel =
+      geometry::load_or_build_cached(b.grid_cache, "vessel\n" + geometry::canonical_text(b.tote), h, [&] {
+        return geometry::voxelise(*walls, geometry::tote_bounds(b.tote), h, 5 * h);
+      });
+  note("vessel", vessel);
+  out.vessel = std::move(vessel.grid);
   out.has_baffle = b.baffle_enabled;
   std::optional<geometry::BaffleParams> baffle;
   if (b.baffle_enabled) {
@@ -75,9 +84,12 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
     // The baffle grid covers the baffle and the particles near it; outside it
     // the baffle is farther than the margin, so no contact is missed.
     const double margin = 2.0 * b.diameter * (1.0 + b.polydispersity) + 3 * h;
-    out.baffle = geometry::load_or_build_grid(b.grid_cache, "baffle\n" + geometry::canonical_text(b.baffle), h, [&] {
-      return geometry::voxelise(*solid, geometry::baffle_bounds(b.baffle), h, margin);
-    });
+    geometry::CachedGrid grid =
+        geometry::load_or_build_cached(b.grid_cache, "baffle\n" + geometry::canonical_text(b.baffle), h, [&] {
+          return geometry::voxelise(*solid, geometry::baffle_bounds(b.baffle), h, margin);
+        });
+    note("baffle", grid);
+    out.baffle = std::move(grid.grid);
   }
   out.closed_form_volume = geometry::vessel_volume_closed_form(b.tote, baffle);
   return out;
@@ -208,6 +220,7 @@ BlenderWorld make_blender_world(const config::CaseConfig& c, std::vector<std::st
   BlenderWorld world;
   world.model = config::common_model(c);
   const VesselGrids grids = make_vessel_grids(c);
+  log.insert(log.end(), grids.cache_notes.begin(), grids.cache_notes.end());
   add_vessel_walls(c, world, log, grids);
   fill(c, world, log, grids);
   set_time_step_and_rotation(c, world);

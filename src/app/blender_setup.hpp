@@ -49,6 +49,9 @@ struct VesselGrids {
   geometry::SdfGrid vessel, baffle;
   bool has_baffle = false;
   double closed_form_volume = 0;
+  // Where each grid came from: read from or built into the cache (its path
+  // and size), and why a cache file present was not used.
+  std::vector<std::string> cache_notes;
 };
 VesselGrids make_vessel_grids(const config::CaseConfig& c);
 

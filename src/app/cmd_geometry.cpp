@@ -27,6 +27,7 @@ int run_geometry() {
   if (!c.blender) throw InputError(c.path + ": `tumble geometry` needs a blender case ([blender] table)");
   const std::string dir = o.out_dir.empty() ? default_run_directory(o.case_path) + "-geometry" : o.out_dir;
   const VesselGrids g = make_vessel_grids(c);
+  for (const std::string& line : g.cache_notes) std::printf("%s\n", line.c_str());
   make_directories(dir);
   const double vessel = geometry::free_volume(g.vessel);
   const double baffle = g.has_baffle ? geometry::solid_volume(g.baffle) : 0.0;

@@ -13,6 +13,7 @@ set(config_sources
   case_blender.cpp
   placement_checks.cpp
   model_builder.cpp
-  case_diff.cpp)
+  case_diff.cpp
+  grid_cache_dir.cpp)
 target_sources(tumble_host PRIVATE ${config_sources})
 tumble_host_only(${config_sources})

@@ -110,6 +110,7 @@ void read_analysis(const Section& root, BlenderConfig& bc) {
 void read_blender(const Section& root, CaseConfig& c) {
   const std::optional<Section> b = root.table("blender");
   BlenderConfig bc;
+  bc.grid_cache = default_grid_cache_dir();
   read_vessel(*b, bc, c);
   read_baffle(root, bc, *b);
   if (const auto g = root.table("grid")) {

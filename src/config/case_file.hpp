@@ -83,7 +83,7 @@ struct BlenderConfig {
   geometry::BaffleParams baffle;            // defaults: default_baffle_for(tote); validated with validate_fits
 
   double grid_spacing = 0;                  // [grid] spacing, m; 0 -> half the smallest particle radius
-  std::string grid_cache = ".tumble-cache"; // [grid] cache_dir
+  std::string grid_cache;                   // [grid] cache_dir; default: default_grid_cache_dir()
 
   // [fill]
   std::optional<long> count;                // exactly one of count / fill_fraction
@@ -108,6 +108,13 @@ struct BlenderConfig {
   double snapshot_interval = 0.5;           // revolutions
   double checkpoint_interval = 1.0;         // revolutions
 };
+
+// Where voxelised grids are kept when a case names no [grid] cache_dir:
+// $TUMBLE_CACHE_DIR, else $XDG_CACHE_HOME/tumble, else $HOME/.cache/tumble
+// (the XDG base-directory convention), else .tumble-cache in the current
+// directory. A user cache folder, so that runs started from different
+// folders share one cache and none litters a project folder.
+std::string default_grid_cache_dir();
 
 struct CaseConfig {
   std::string path;  // file it came from

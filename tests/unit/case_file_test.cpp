@@ -3,6 +3,10 @@
 // the same case.
 #include <catch2/catch.hpp>
 
+#include <cstdlib>
+#include <optional>
+#include <string>
+
 #include "case_test_support.hpp"
 #include "config/case_file.hpp"
 #include "core/error.hpp"
@@ -122,7 +126,7 @@ TEST_CASE("a blender case gets the assumed vessel, the study's baffle and the do
   CHECK(b.baffle.blade_length == baffle.blade_length);
   CHECK(b.baffle.shaft_centre.z() == baffle.shaft_centre.z());
   CHECK(b.grid_spacing == 0.0);
-  CHECK(b.grid_cache == ".tumble-cache");
+  CHECK(b.grid_cache == default_grid_cache_dir());
   REQUIRE(b.count);
   CHECK(*b.count == 1000);
   CHECK_FALSE(b.fill_fraction);
@@ -206,4 +210,34 @@ TEST_CASE("[contact] law chooses the tangential law of every contact class and m
     CHECK_THAT(e.what(), Catch::Matchers::Contains("zhou2002"));
     CHECK_THAT(e.what(), Catch::Matchers::Contains("hertz_mindlin_no_slip"));
   }
+}
+
+TEST_CASE("the grid cache defaults to the user cache folder: TUMBLE_CACHE_DIR, XDG_CACHE_HOME, HOME", "[config][unit]") {
+  // Saved and restored: other tests read the same environment.
+  const auto saved = [](const char* name) -> std::optional<std::string> {
+    const char* v = std::getenv(name);
+    return v ? std::optional<std::string>(v) : std::nullopt;
+  };
+  const auto own = saved("TUMBLE_CACHE_DIR"), xdg = saved("XDG_CACHE_HOME"), home = saved("HOME");
+  const auto restore = [](const char* name, const std::optional<std::string>& v) {
+    if (v) setenv(name, v->c_str(), 1);
+    else unsetenv(name);
+  };
+  setenv("HOME", "/home/someone", 1);
+  unsetenv("TUMBLE_CACHE_DIR");
+  unsetenv("XDG_CACHE_HOME");
+  CHECK(default_grid_cache_dir() == "/home/someone/.cache/tumble");
+  setenv("XDG_CACHE_HOME", "", 1);  // empty counts as unset (XDG base-directory specification)
+  CHECK(default_grid_cache_dir() == "/home/someone/.cache/tumble");
+  setenv("XDG_CACHE_HOME", "/var/cache/me", 1);
+  CHECK(default_grid_cache_dir() == "/var/cache/me/tumble");
+  setenv("TUMBLE_CACHE_DIR", "/scratch/grids", 1);
+  CHECK(default_grid_cache_dir() == "/scratch/grids");
+  unsetenv("TUMBLE_CACHE_DIR");
+  unsetenv("XDG_CACHE_HOME");
+  unsetenv("HOME");
+  CHECK(default_grid_cache_dir() == ".tumble-cache");
+  restore("TUMBLE_CACHE_DIR", own);
+  restore("XDG_CACHE_HOME", xdg);
+  restore("HOME", home);
 }
