@@ -67,8 +67,12 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
   const geometry::SolidPtr walls = geometry::make_tote_walls(b.tote);
   const auto note = [&](const char* what, const geometry::CachedGrid& g) {
     if (!g.rejected.empty()) out.cache_notes.push_back(std::string(what) + " grid: cache file not used (" + g.rejected + ")");
-    out.cache_notes.push_back(std::string(what) + " grid: " + (g.built ? "built and saved to " : "read from ") + g.path +
-                              " (" + format_number("%.1f", geometry::memory_bytes(g.grid) / 1048576.0) + " MiB in memory)");
+    const std::string size = format_number("%.1f", geometry::memory_bytes(g.grid) / 1048576.0) + " MiB in memory";
+    if (!g.not_saved.empty())
+      out.cache_notes.push_back(std::string(what) + " grid: built (" + size + "), not saved to the cache: " + g.not_saved);
+    else
+      out.cache_notes.push_back(std::string(what) + " grid: " + (g.built ? "built and saved to " : "read from ") + g.path +
+                                " (" + size + ")");
   };
   geometry::CachedGrid vessel =
       geometry::load_or_build_cached(b.grid_cache, "vessel\n" + geometry::canonical_text(b.tote), h, [&] {

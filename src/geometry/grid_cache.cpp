@@ -129,10 +129,21 @@ CachedGrid load_or_build_cached(const std::string& cache_dir, const std::string&
   if (g.shape.spacing != spacing)
     throw std::runtime_error("grid cache: the build for " + path + " returned a grid of another spacing");
   g.key = key;
+  // The cache only saves time: a folder that cannot be made or a file that
+  // cannot be written (read-only home, full disk) leaves the grid built
+  // and the run going, with the reason kept for the log.
+  std::string not_saved;
   std::filesystem::create_directories(cache_dir, ec);
-  if (ec) throw std::runtime_error("cannot create grid cache directory " + cache_dir + ": " + ec.message());
-  write_grid_file(g, path, key_text);
-  return {std::move(g), true, path, rejected};
+  if (ec) {
+    not_saved = "cannot create the folder " + cache_dir + ": " + ec.message();
+  } else {
+    try {
+      write_grid_file(g, path, key_text);
+    } catch (const std::exception& e) {
+      not_saved = e.what();
+    }
+  }
+  return {std::move(g), true, path, rejected, not_saved};
 }
 
 SdfGrid load_or_build_grid(const std::string& cache_dir, const std::string& canonical_params,

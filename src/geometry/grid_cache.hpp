@@ -46,6 +46,7 @@ struct CachedGrid {
   bool built;            // false: loaded from the cache
   std::string path;      // the cache file
   std::string rejected;  // why an existing cache file was not used; empty if none
+  std::string not_saved; // why a built grid could not be saved (no folder, no space): the run goes on
 };
 
 // Loads the grid for (canonical_params, spacing) from cache_dir (created if

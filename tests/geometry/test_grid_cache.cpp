@@ -180,3 +180,18 @@ TEST_CASE("a grid cache file of an older format is rebuilt, and read_grid_file s
   CHECK_THROWS_AS(write_grid_file(torn, dir + "/torn.h5", key_text), std::invalid_argument);
   CHECK_FALSE(std::filesystem::exists(dir + "/torn.h5"));
 }
+
+TEST_CASE("a cache folder that cannot be made leaves the grid built and says why", "[geometry]") {
+  // The cache only saves time: a run whose cache folder cannot be created
+  // (a read-only home, a file where the folder should be) goes on.
+  const std::string dir = scratch_dir("cache-unwritable");
+  const std::string blocker = dir + "/file";
+  { std::ofstream(blocker) << "a file, not a folder"; }
+  const BaffleParams b;
+  int calls = 0;
+  const CachedGrid g = load_or_build_cached(blocker + "/cache", canonical_text(b), spacing, [&] { return build_baffle(b, calls); });
+  CHECK(g.built);
+  CHECK(calls == 1);
+  CHECK_THAT(g.not_saved, Contains("cannot create the folder " + blocker + "/cache"));
+  CHECK(identical(g.grid, load_or_build_grid(dir, canonical_text(b), spacing, [&] { return build_baffle(b, calls); })));
+}
