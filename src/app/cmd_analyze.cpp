@@ -1,7 +1,8 @@
 // app/cmd_analyze: `tumble analyze RUN_DIR` recomputes the mixing indices
 // from a run's snapshots (body-frame positions and species), e.g. with
-// another cell size, and writes them into RUN_DIR/analysis/ (never over the
-// run's own results).
+// another cell size, and writes them into RUN_DIR/analysis/ or --out (never
+// over the run's own results, and over an earlier analysis only with
+// --overwrite).
 #include <cstdio>
 
 #include "analysis/mixing_rate.hpp"
@@ -21,12 +22,20 @@ struct AnalyzeOptions {
   std::string run_dir;
   double cell_size = 0;
   int min_particles = 0;
+  std::string out_dir;  // default RUN_DIR/analysis
+  bool overwrite = false;
 } analyze_options;
 
 int run_analyze() {
   const auto& o = analyze_options;
   const RunPaths paths{o.run_dir};
   if (!file_exists(paths.case_copy())) throw InputError(o.run_dir + ": not a tumble run directory (no case.toml)");
+  const std::string out = o.out_dir.empty() ? o.run_dir + "/analysis" : o.out_dir;
+  // Refused before any work: an earlier analysis is a user's result too.
+  for (const char* name : {"mixing.csv", "rates.csv"})
+    if (!o.overwrite && file_exists(out + "/" + name))
+      throw InputError(out + "/" + name + " exists (an earlier tumble analyze); give --overwrite to replace it, or "
+                       "--out for another folder");
   const config::CaseConfig c = config::read_case(paths.case_copy());
   if (!c.blender) throw InputError(paths.case_copy() + ": not a blender case");
   AnalysisFrame frame = analysis_frame(c);
@@ -41,7 +50,6 @@ int run_analyze() {
     for (std::size_t i = 0; i < s.n; ++i) body[i] = {s.position_body[3 * i], s.position_body[3 * i + 1], s.position_body[3 * i + 2]};
     samples.push_back(mixing_sample(body, s.species, frame, s.revolutions, s.time));
   }
-  const std::string out = o.run_dir + "/analysis";
   make_directories(out);
   analysis::write_time_series_csv(out + "/mixing.csv", samples);
   const analysis::IndexRates rates = analysis::fit_index_rates(samples);
@@ -63,6 +71,8 @@ Command register_analyze(CLI::App& app) {
   cmd->add_option("run_dir", analyze_options.run_dir, "run directory")->required()->check(CLI::ExistingDirectory);
   cmd->add_option("--cell-size", analyze_options.cell_size, "sampling cell size, m (default: the case's)")->check(positive_number());
   cmd->add_option("--min-particles", analyze_options.min_particles, "cells with fewer particles are skipped")->check(positive_number());
+  cmd->add_option("--out", analyze_options.out_dir, "folder for mixing.csv, rates.csv, mixing.png (default RUN_DIR/analysis)");
+  cmd->add_flag("--overwrite", analyze_options.overwrite, "replace the files of an earlier analysis in that folder");
   return {cmd, [](const CommonOptions&) { return run_analyze(); }};
 }
 

@@ -1,9 +1,11 @@
 // app/cmd_geometry: `tumble geometry CASE` builds (or loads from the cache)
 // the vessel and baffle grids of a blender case, prints the inner volume
 // against the closed form and writes the zero surfaces (VTK, for ParaView)
-// and slice pictures, so a user can see what the particles will see.
+// and slice pictures, so a user can see what the particles will see. A
+// folder that already holds files is refused unless --overwrite.
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "app/blender_setup.hpp"
 #include "app/commands.hpp"
@@ -19,6 +21,7 @@ struct GeometryOptions {
   std::string case_path;
   std::vector<std::string> overrides;
   std::string out_dir;
+  bool overwrite = false;
 } geometry_options;
 
 int run_geometry() {
@@ -26,6 +29,10 @@ int run_geometry() {
   const config::CaseConfig c = config::read_case(o.case_path, o.overrides);
   if (!c.blender) throw InputError(c.path + ": `tumble geometry` needs a blender case ([blender] table)");
   const std::string dir = o.out_dir.empty() ? default_run_directory(o.case_path) + "-geometry" : o.out_dir;
+  std::error_code ec;
+  if (!o.overwrite && std::filesystem::is_directory(dir, ec) && !std::filesystem::is_empty(dir, ec))
+    throw InputError(dir + " exists and is not empty; give --overwrite to replace what tumble geometry wrote there, "
+                     "or a new --out");
   const VesselGrids g = make_vessel_grids(c);
   for (const std::string& line : g.cache_notes) std::printf("%s\n", line.c_str());
   make_directories(dir);
@@ -57,7 +64,8 @@ Command register_geometry(CLI::App& app) {
   auto* cmd = app.add_subcommand("geometry", "build the vessel grid of a blender case, print its volume, write surfaces");
   cmd->add_option("case", geometry_options.case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
   cmd->add_option("--set", geometry_options.overrides, "override a case value");
-  cmd->add_option("--out", geometry_options.out_dir, "directory for the surface and slice files");
+  cmd->add_option("--out", geometry_options.out_dir, "directory for the surface and slice files (must be new or empty)");
+  cmd->add_flag("--overwrite", geometry_options.overwrite, "replace the files of an earlier tumble geometry in --out");
   return {cmd, [](const CommonOptions&) { return run_geometry(); }};
 }
 

@@ -19,7 +19,10 @@ every 1/8), then proves:
 - analyze never touches the run's own results (mixing.csv, rates.csv,
   mixing.png, snapshots: sha256 before and after) and writes
   analysis/rates.csv;
-- analyze of a directory that is not a run directory exits 2 and says so.
+- analyze of a directory that is not a run directory exits 2 and says so;
+- a second analyze into the same folder is refused (exit 2, naming the file
+  and --overwrite) and leaves the first one's files as they were; --out
+  writes elsewhere, --overwrite replaces them.
 """
 import glob
 import os
@@ -74,9 +77,20 @@ for r in rows:
             bad.append(f"{name}: {a} vs {b}")
     T.check(not bad, f"revolution {rev}: analyze = the run's own row in every column {bad}")
 
-# 2. --cell-size 0.05
+# 2. --cell-size 0.05: refused over the first analysis, then --overwrite
+first = {name: T.sha256(os.path.join(run, "analysis", name)) for name in ("mixing.csv", "rates.csv")}
 rc, out, err = ctx.run(["analyze", run, "--cell-size", "0.05"])
-T.check(rc == 0, f"analyze --cell-size 0.05: exit code {rc}")
+T.check(rc == 2 and "--overwrite" in err and "mixing.csv" in err,
+        f"analyze over an earlier analysis: exit code {rc} (2), names the file and --overwrite")
+for name, h in first.items():
+    T.check(T.sha256(os.path.join(run, "analysis", name)) == h, f"the earlier analysis's {name} kept on refusal")
+elsewhere = ctx.path("analysis-elsewhere")
+rc, out, err = ctx.run(["analyze", run, "--cell-size", "0.05", "--out", elsewhere])
+T.check(rc == 0 and os.path.exists(os.path.join(elsewhere, "mixing.csv")), f"analyze --out another folder: exit {rc}")
+rc, out, err = ctx.run(["analyze", run, "--cell-size", "0.05", "--overwrite"])
+T.check(rc == 0, f"analyze --cell-size 0.05 --overwrite: exit code {rc}")
+T.check(T.sha256(os.path.join(run, "analysis", "mixing.csv")) == T.sha256(os.path.join(elsewhere, "mixing.csv")),
+        "--out and --overwrite give the same mixing.csv")
 header, rows = T.read_csv(os.path.join(run, "analysis", "mixing.csv"))
 col = {name: i for i, name in enumerate(header)}
 T.check([float(r[0]) for r in rows] == snap_revs, "analyze --cell-size 0.05: one row per snapshot")

@@ -21,6 +21,8 @@ Proves that
   (to its 6 decimals); and c_n decreases as e increases;
 - `tumble calibrate --restitution 1.5` is refused (non-zero exit code);
 - every subcommand's --help lists the global options;
+- `tumble geometry` into a folder it filled earlier is refused (exit 2)
+  with the files kept, and replaces them with --overwrite;
 - `tumble calibrate --restitution 0.5 --law linear_spring_dashpot` prints
   the damping ratio that gives e = 0.5 in the clipped damped oscillator's
   closed form; an unknown --law is refused.
@@ -62,6 +64,19 @@ for sub in ("info", "run", "sweep", "analyze", "geometry", "calibrate", "bench")
     rc, out, err = ctx.run([sub, "--help"], global_args=())
     T.check(rc == 0 and all(o in out for o in ("--backend", "--threads", "--quiet")),
             f"{sub} --help: exit {rc}, lists --backend, --threads and --quiet")
+
+# tumble geometry writes into a new folder and refuses a folder it (or
+# anyone) filled earlier unless --overwrite; it prints the cache file.
+geo = ctx.path("geometry")
+rc, out, err = ctx.run(["geometry", T.TINY_BLENDER, "--out", geo, *ctx.blender_args()])
+T.check(rc == 0 and "vessel grid: " in out and ".h5" in out, f"geometry: exit {rc}, names the grid cache file")
+written = T.tree_hashes(geo)
+T.check(len(written) > 0, f"geometry wrote {len(written)} files")
+rc, out, err = ctx.run(["geometry", T.TINY_BLENDER, "--out", geo, *ctx.blender_args()])
+T.check(rc == 2 and "--overwrite" in err, f"geometry into a filled folder: exit {rc} (2), names --overwrite")
+T.check(T.tree_hashes(geo) == written, "geometry refused: the folder's files kept")
+rc, out, err = ctx.run(["geometry", T.TINY_BLENDER, "--out", geo, "--overwrite", *ctx.blender_args()])
+T.check(rc == 0, f"geometry --overwrite: exit {rc}")
 
 rc, out, err = ctx.run(["info"], global_args=("--backend", "nosuch"))
 T.check(rc == 2, f"--backend nosuch info: exit code {rc} (2)")
