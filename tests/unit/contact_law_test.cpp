@@ -298,11 +298,8 @@ TEST_CASE("rolling resistance stops a spin exactly and never reverses any compon
 namespace {
 
 // A sphere of mass m pressed on a plane of its own material at a fixed
-// overlap, free to move along x only, started at x = 0 with speed v0, no
-// damping. Kick-drift-kick velocity Verlet as in integration/velocity_verlet
-// (the law sees the half-step velocity). Returns the mean period from
-// upward zero crossings of x (linear interpolation: at a crossing of a
-// sine the curvature is zero, so the error is third order in the step).
+// overlap, free to move along x only, started at x = 0, no damping,
+// integrated as the engine does (tangential_oscillation, contact_samples.hpp).
 double tangential_period(const Material& mat, double radius, double overlap, double amplitude_share,
                          double* k_t_law, double* k_n_law) {
   const PairParams p = mix(mat, mat, {0.3, 0.0, 0.0, 0.0});
@@ -318,26 +315,9 @@ double tangential_period(const Material& mat, double radius, double overlap, dou
   const double omega = std::sqrt(*k_t_law / m);
   const double h = 2.0 * M_PI / omega / 4000.0;
   ContactGeometry g{{0, 0, -1}, overlap, {0, 0, 0}, radius, m, radius - overlap, radius};
-  double x = 0.0, v = amplitude_share * slip_limit * omega, f = 0.0;
-  Vec3 d{0.0, 0.0, 0.0};
-  double first = -1.0, last = -1.0;
-  int crossings = 0;
-  for (int s = 0; s < 4000 * 8 + 10; ++s) {
-    v += 0.5 * h * f / m;
-    const double x_old = x;
-    x += h * v;
-    g.velocity = {v, 0.0, 0.0};
-    f = contact_response(p, g, h, d).force.x;
-    v += 0.5 * h * f / m;
-    if (x_old < 0.0 && x >= 0.0) {
-      const double t = (s + x_old / (x_old - x)) * h;
-      if (first < 0.0) first = t;
-      last = t;
-      ++crossings;
-    }
-  }
-  REQUIRE(crossings >= 7);
-  return (last - first) / (crossings - 1);
+  const TangentialOscillation o = tangential_oscillation(p, g, h, amplitude_share * slip_limit * omega);
+  REQUIRE(o.crossings >= 7);
+  return o.period;
 }
 
 }  // namespace

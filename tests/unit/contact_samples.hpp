@@ -86,4 +86,38 @@ inline bool same_bits(Vec3 a, Vec3 b) { return same_bits(a.x, b.x) && same_bits(
 // is the same contact state whatever the sign of its zeros).
 inline bool exactly_equal(Vec3 a, Vec3 b) { return a.x == b.x && a.y == b.y && a.z == b.z; }
 
+// Undamped tangential oscillation of a sphere (mass g.m_eff, not rotating)
+// pressed on a plane with the geometry g, started at the rest position with
+// speed v0 along x: 8 periods of 4000 kick-drift-kick steps of h, as the
+// engine integrates (the law sees the half-step velocity). Returns the mean
+// period from upward zero crossings of x (linear interpolation: at a
+// crossing of a sine the curvature is zero, so the error is third order in
+// the step) and how many crossings there were.
+struct TangentialOscillation {
+  double period;
+  int crossings;
+};
+inline TangentialOscillation tangential_oscillation(const PairParams& p, ContactGeometry g, double h, double v0) {
+  const double m = g.m_eff;
+  double x = 0.0, v = v0, f = 0.0;
+  Vec3 d{0.0, 0.0, 0.0};
+  double first = -1.0, last = -1.0;
+  int crossings = 0;
+  for (int s = 0; s < 4000 * 8 + 10; ++s) {
+    v += 0.5 * h * f / m;
+    const double x_old = x;
+    x += h * v;
+    g.velocity = {v, 0.0, 0.0};
+    f = contact_response(p, g, h, d).force.x;
+    v += 0.5 * h * f / m;
+    if (x_old < 0.0 && x >= 0.0) {
+      const double t = (s + x_old / (x_old - x)) * h;
+      if (first < 0.0) first = t;
+      last = t;
+      ++crossings;
+    }
+  }
+  return {crossings > 1 ? (last - first) / (crossings - 1) : 0.0, crossings};
+}
+
 }  // namespace tumble::test

@@ -212,26 +212,9 @@ double oscillation_period(ContactLaw law, const Material& mat, double radius, do
   const double h = 2.0 * M_PI / omega / 4000.0;
   ContactGeometry g{{0, 0, -1}, overlap, {0, 0, 0}, radius, m, radius, radius};
   const double sliding_at = p.mu_s * f_cn / k_t;  // no-slip spring at the Coulomb limit
-  double x = 0.0, v = share * sliding_at * omega, f = 0.0;
-  Vec3 d{0.0, 0.0, 0.0};
-  double first = -1.0, last = -1.0;
-  int crossings = 0;
-  for (int s = 0; s < 4000 * 8 + 10; ++s) {
-    v += 0.5 * h * f / m;
-    const double x_old = x;
-    x += h * v;
-    g.velocity = {v, 0.0, 0.0};
-    f = contact_response(p, g, h, d).force.x;
-    v += 0.5 * h * f / m;
-    if (x_old < 0.0 && x >= 0.0) {
-      const double t = (s + x_old / (x_old - x)) * h;
-      if (first < 0.0) first = t;
-      last = t;
-      ++crossings;
-    }
-  }
-  REQUIRE(crossings >= 7);
-  return (last - first) / (crossings - 1);
+  const TangentialOscillation o = tangential_oscillation(p, g, h, share * sliding_at * omega);
+  REQUIRE(o.crossings >= 7);
+  return o.period;
 }
 
 }  // namespace
