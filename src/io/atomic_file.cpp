@@ -3,10 +3,13 @@
 #include <fcntl.h>
 #include <unistd.h>
 
+#include <csignal>
 #include <cerrno>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <string_view>
 
 #include "core/error.hpp"
 
@@ -28,6 +31,28 @@ void sync_file(const std::string& path) {
   if (!synced) throw OutputError("cannot flush " + path + " to disk: " + why);
 }
 
+// Fault injection for the interrupt tests (tests/cli/interrupt_resume.py,
+// docs/reliability.md): TUMBLE_FAULT_KILL_BEFORE_RENAME=NAME:N makes the
+// process kill itself (SIGKILL, as a power cut or the OOM killer would) the
+// N-th time a file whose name ends in NAME is complete in its temporary
+// and about to be renamed into place: the moment inside a write where a
+// non-atomic writer would leave a torn file. Unset in normal use: one
+// getenv per process.
+void fault_before_rename(const std::string& path) {
+  static const std::string spec = [] {
+    const char* v = std::getenv("TUMBLE_FAULT_KILL_BEFORE_RENAME");
+    return v ? std::string(v) : std::string();
+  }();
+  if (spec.empty()) return;
+  static int seen = 0;
+  const std::size_t colon = spec.rfind(':');
+  const std::string name = spec.substr(0, colon);
+  const int nth = colon == std::string::npos ? 1 : std::atoi(spec.c_str() + colon + 1);
+  const std::string_view p(path);
+  if (p.size() < name.size() || p.substr(p.size() - name.size()) != name) return;
+  if (++seen == nth) ::kill(::getpid(), SIGKILL);
+}
+
 }  // namespace
 
 void write_via_temporary(const std::string& path,
@@ -40,6 +65,7 @@ void write_via_temporary(const std::string& path,
     std::remove(tmp.c_str());
     throw;
   }
+  fault_before_rename(path);
   if (std::rename(tmp.c_str(), path.c_str()) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());

@@ -15,6 +15,11 @@ times):
                          checkpoint: only settled.h5 is there
   sigterm-settling       SIGTERM while settling
   sigint-rotating        Ctrl-C (SIGINT) once two samples are written
+  kill-in-checkpoint-write, kill-in-mixing-write
+                         SIGKILL inside the write of the second rotation
+                         checkpoint / the fifth mixing.csv, with the file
+                         complete in its temporary and not yet renamed
+                         (TUMBLE_FAULT_KILL_BEFORE_RENAME)
   disk-full              no file may grow past 100 kB (RLIMIT_FSIZE): the
                          settled bed cannot be written, exit 4 naming the
                          file; --resume then starts the run again in place
@@ -119,6 +124,23 @@ os.remove(os.path.join(run, "checkpoint.h5"))
 err = resume(run, "kill-before-rotation")
 T.check("continuing from" in err and "settled.h5" in err, "kill-before-rotation: continues from settled.h5")
 same_as_a(run, "kill-before-rotation")
+
+# --- killed inside a write: the file complete in its temporary, not yet
+# renamed into place (TUMBLE_FAULT_KILL_BEFORE_RENAME, io/atomic_file.cpp):
+# the second rotation checkpoint, and the fifth version of mixing.csv
+for what, target in (("kill-in-checkpoint-write", "checkpoint.h5:2"), ("kill-in-mixing-write", "mixing.csv:5")):
+    run = ctx.path(what)
+    cmd = ctx.tumble_cmd(["run", T.TINY_BLENDER, "--out", run, "--quiet", *ctx.blender_args(), *FINE])
+    env = dict(os.environ, TUMBLE_FAULT_KILL_BEFORE_RENAME=target)
+    proc = subprocess.run(cmd, cwd=ctx.work, env=env, capture_output=True, text=True, timeout=600)
+    T.check(proc.returncode == -signal.SIGKILL, f"{what}: killed by SIGKILL (return code {proc.returncode})")
+    name = target.split(":")[0]
+    left = glob.glob(os.path.join(run, name + ".tmp-*"))
+    T.check(len(left) == 1, f"{what}: the complete temporary {name}.tmp-PID is left ({len(left)})")
+    T.check(not os.path.exists(os.path.join(run, "DONE")), f"{what}: not marked finished")
+    resume(run, what)
+    same_as_a(run, what)
+    T.check(not glob.glob(os.path.join(run, "*.tmp-*")), f"{what}: no temporary left after --resume")
 
 # --- SIGTERM while settling (no settled.h5 yet)
 run = ctx.path("sigterm-settling")
