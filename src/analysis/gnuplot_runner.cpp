@@ -10,6 +10,7 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -30,10 +31,14 @@ std::string read_text(const std::string& path) {
 }
 
 // posix_spawn rather than system(): no shell, so paths need no shell quoting.
+// gnuplot runs in the script's folder (the script names its data by file
+// name alone); the output and the script are given as absolute paths.
 void run(const std::string& binary, const std::string& outfile, const std::string& script,
          const std::string& log_path) {
-  const std::string set_output = "outfile=" + gnuplot_quote(outfile);
-  std::vector<std::string> args{binary, "-e", set_output, script};
+  const std::filesystem::path script_abs = std::filesystem::absolute(script);
+  const std::string folder = script_abs.parent_path().string();
+  const std::string set_output = "outfile=" + gnuplot_quote(std::filesystem::absolute(outfile).string());
+  std::vector<std::string> args{binary, "-e", set_output, script_abs.string()};
   std::vector<char*> argv;
   for (std::string& a : args) argv.push_back(a.data());
   argv.push_back(nullptr);
@@ -43,6 +48,7 @@ void run(const std::string& binary, const std::string& outfile, const std::strin
   posix_spawn_file_actions_addopen(&actions, STDIN_FILENO, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, STDOUT_FILENO, log_path.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   posix_spawn_file_actions_adddup2(&actions, STDOUT_FILENO, STDERR_FILENO);
+  posix_spawn_file_actions_addchdir_np(&actions, folder.c_str());  // glibc >= 2.29
   pid_t pid = 0;
   const int rc = posix_spawn(&pid, binary.c_str(), &actions, nullptr, argv.data(), environ);
   posix_spawn_file_actions_destroy(&actions);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <cstdio>
 #include <numeric>
 #include <stdexcept>
@@ -47,10 +48,15 @@ bool render(const std::string& png_path, const std::string& data, const std::str
     const std::string base = base_of(png_path);
     const std::string data_path = base + ".dat";
     const std::string script_path = base + ".gp";
+    // The script names its data and its image by file name alone, and is
+    // run in its own folder (render_with_gnuplot), so `gnuplot mixing.gp`
+    // re-renders it from inside the run directory, wherever that was moved.
+    const std::string data_name = std::filesystem::path(data_path).filename().string();
+    const std::string png_name = std::filesystem::path(png_path).filename().string();
     std::string plot;
     for (int c = 0; c < 3; ++c) {
       if (!columns_used[c]) continue;
-      plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + gnuplot_quote(data_path) + " using 1:" +
+      plot += std::string(plot.empty() ? "plot " : ", \\\n     ") + gnuplot_quote(data_name) + " using 1:" +
               std::to_string(c + 2) + " with " + style + " lw 2 pt 7 ps 0.7 lc rgb '" + kSeries[c].colour +
               "' title '" + kSeries[c].label + "'";
     }
@@ -58,8 +64,9 @@ bool render(const std::string& png_path, const std::string& data, const std::str
       if (message) *message = "nothing to plot in " + png_path + ": no usable values";
       return false;
     }
-    const std::string script = "# tumble analysis plot; data in " + data_path + "\n" +
-                               detail::gnuplot_png_preamble(png_path, 1000, 650) +
+    const std::string script = "# tumble analysis plot; data in " + data_name + "; run: gnuplot " +
+                               std::filesystem::path(script_path).filename().string() + " in this folder\n" +
+                               detail::gnuplot_png_preamble(png_name, 1000, 650) +
                                "set datafile missing '?'\nset grid\nset key outside right top\n" + settings +
                                plot + extra_plot + "\n";
     io::write_file_atomically(data_path, data);

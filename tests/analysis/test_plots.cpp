@@ -2,6 +2,8 @@
 // the build found no gnuplot).
 #include "tumble/source_paths.hpp"
 #include <catch2/catch.hpp>
+
+#include <cstdlib>
 #include <cmath>
 #include <filesystem>
 
@@ -57,6 +59,14 @@ TEST_CASE("mixing curves plot is written as a PNG when gnuplot exists", "[analys
   CHECK(std::filesystem::exists(tmp_path("curves.gp")));
   CHECK(std::filesystem::exists(tmp_path("curves.dat")));
   CHECK_FALSE(std::filesystem::exists(path + ".gnuplot-log"));
+  // docs/analysis.md: `gnuplot curves.gp` in the plot's folder re-renders
+  // it (the script names its data and image by file name alone).
+  std::filesystem::remove(path);
+  const std::string folder = std::filesystem::path(path).parent_path().string();
+  const std::string command = "cd '" + folder + "' && '" + detail::gnuplot_binary() + "' curves.gp 2>&1";
+  CHECK(std::system(command.c_str()) == 0);
+  REQUIRE(std::filesystem::exists(path));
+  CHECK(read_png(path).width == 1000);
 }
 
 TEST_CASE("rate-vs-parameter plot is written, unusable fits left out", "[analysis]") {

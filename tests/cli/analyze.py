@@ -26,6 +26,8 @@ every 1/8), then proves:
 """
 import glob
 import os
+import subprocess
+import shutil
 import tomllib
 
 import clitest as T
@@ -107,6 +109,17 @@ for r, path in zip(rows, frames):
             f"revolution {rev}: Lacey with 0.05 m cells {got:.12g} = Python's {m:.12g} ({used} cells)")
     differs = differs or abs(got - float(by_rev[rev][col["lacey"]])) > 1e-6
 T.check(differs, f"the 0.05 m cells give another Lacey index than the case's {case_cell} m cells in some row")
+
+# 2b. the run's own plot script re-renders from inside the run directory
+gnuplot = shutil.which("gnuplot")
+if gnuplot and os.path.exists(os.path.join(run, "mixing.gp")):
+    before = T.sha256(os.path.join(run, "mixing.png"))
+    probe = subprocess.run([gnuplot, "-e", "outfile='again.png'", "mixing.gp"], cwd=run, capture_output=True, text=True)
+    again = os.path.join(run, "again.png")
+    T.check(probe.returncode == 0 and os.path.getsize(again) > 0,
+            f"gnuplot mixing.gp inside the run directory: exit {probe.returncode} {probe.stdout[-300:]}")
+    os.remove(again)
+    T.check(T.sha256(os.path.join(run, "mixing.png")) == before, "the run's mixing.png untouched by the probe")
 
 # 3. the run's own results are untouched
 for name, h in own.items():
