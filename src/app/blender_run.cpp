@@ -21,6 +21,8 @@
 #include "app/progress.hpp"
 #include "app/run_log.hpp"
 #include "app/run_phase.hpp"
+#include "config/case_diff.hpp"
+#include "config/case_file.hpp"
 #include "core/error.hpp"
 #include "geometry/exact_surfaces.hpp"
 #include "io/atomic_file.hpp"
@@ -170,6 +172,7 @@ class BlenderRun {
   void observe(double n_rev, bool force_all);
   void write_summary(const analysis::IndexRates& rates) const;
   int finish();
+  std::string plot_title() const;
 };
 
 // The file --resume continues from: the run's checkpoint, or its settled
@@ -408,12 +411,37 @@ void BlenderRun::write_summary(const analysis::IndexRates& rates) const {
   io::write_file_atomically(paths_.summary(), j.dump(2) + "\n");
 }
 
+// The title of the run's plots: the case file and the values this run has
+// in place of the file's (its --set values, a sweep point's varied keys),
+// from the resolved case, so a resumed run is titled as it started.
+std::string BlenderRun::plot_title() const {
+  std::string title = "tumble: " + c_.path;
+  try {
+    const auto file = config::physics_entries(config::read_case(c_.path).text);
+    std::string changed;
+    for (const auto& [key, line] : config::physics_entries(c_.text)) {
+      const auto it = file.find(key);
+      if (it != file.end() && it->second == line) continue;
+      // "[blender] revolutions" and "revolutions = 0.25" -> blender.revolutions=0.25, as --set says it.
+      const std::size_t close = key.find(']'), equals = line.find(" = ");
+      const std::string table = close == std::string::npos ? "" : key.substr(1, close - 1);
+      const std::string name = line.substr(0, equals);
+      const std::string value = equals == std::string::npos ? line : line.substr(equals + 3);
+      changed += (changed.empty() ? "" : ", ") + (table.empty() ? "" : table + ".") + name + "=" + value;
+    }
+    if (!changed.empty()) title += " with " + changed;
+  } catch (const std::exception&) {
+    // The case file was changed or moved since: the path alone.
+  }
+  return title;
+}
+
 // The study's results: rates, curves, the DONE marker and the summary.
 int BlenderRun::finish() {
   const analysis::IndexRates rates = analysis::fit_index_rates(samples_);
   analysis::write_rates_csv(paths_.rates(), rates);
   std::string message;
-  const bool plotted = analysis::plot_mixing_curves(samples_, paths_.curves(), "tumble: " + c_.path, &message, rates);
+  const bool plotted = analysis::plot_mixing_curves(samples_, paths_.curves(), plot_title(), &message, rates);
   write_summary(rates);
   io::write_file_atomically(paths_.done_marker(), "finished at t = " + format_number("%.9g", engine_.time()) + " s\n");
   std::cout << "tumble: " << engine_.particle_count() << " particles, " << b_.revolutions << " revolutions on "

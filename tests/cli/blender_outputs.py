@@ -349,6 +349,12 @@ T.check("warning: settling stopped at its time limit" in serr and "raise fill.se
 settling = json.load(open(os.path.join(short, "summary.json"))).get("settling", {})
 T.check(settling.get("quiet") is False and settling.get("mean_kinetic_energy_j", 0) > settling.get("target_j", 1),
         f"summary.json: settling not quiet ({settling})")
+# ... and its plot is titled with the values it has in place of the file's
+# (not grid.cache_dir, which is no physics), the script runnable in place
+with open(os.path.join(short, "mixing.gp")) as f:
+    title = next((line for line in f if line.startswith("set title")), "")
+T.check("blender.revolutions=0.25" in title and "fill.settle_time=0.06" in title and "cache_dir" not in title,
+        f"mixing.gp: the title names the --set values ({title.strip()[:200]!r})")
 main_settling = summary.get("settling", {})
 T.check(isinstance(main_settling.get("quiet"), bool) and
         main_settling["quiet"] == (main_settling.get("mean_kinetic_energy_j", 1) < main_settling.get("target_j", 0)),
