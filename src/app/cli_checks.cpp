@@ -2,8 +2,11 @@
 #include "app/cli_checks.hpp"
 
 #include <cmath>
+#include <set>
 #include <string>
 #include <thread>
+
+#include "config/case_reader.hpp"
 
 namespace tumble::app {
 namespace {
@@ -61,6 +64,28 @@ CLI::Validator thread_count() {
         return std::string();
       },
       "1..HARDWARE-THREADS");
+}
+
+std::string subcommand_problem(const CLI::App& app, int argc, const char* const* argv) {
+  std::set<std::string> names;
+  std::string list;
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; })) {
+    names.insert(sub->get_name());
+    list += (list.empty() ? "" : ", ") + sub->get_name();
+  }
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--backend" || a == "--threads") {
+      ++i;  // its value
+      continue;
+    }
+    if (!a.empty() && a[0] == '-') continue;
+    if (names.count(a)) return "";  // a known subcommand: the error is another one
+    const std::string near = config::closest_spelling(a, names);
+    return "unknown subcommand '" + a + "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)") +
+           "; the subcommands: " + list + " (tumble --help)";
+  }
+  return "no subcommand given; the subcommands: " + list + " (tumble --help)";
 }
 
 }  // namespace tumble::app

@@ -12,4 +12,11 @@ CLI::Validator non_negative_number();  // >= 0
 // cannot run: the OpenMP runtime fails deep inside Kokkos).
 CLI::Validator thread_count();
 
+// When parsing failed because the command line names no known subcommand:
+// "unknown subcommand 'runn' (did you mean 'run'?); the subcommands: ..."
+// or "no subcommand given; the subcommands: ..."; otherwise "" (the parse
+// error is another one). Options that take a value (--backend, --threads)
+// are skipped with their value.
+std::string subcommand_problem(const CLI::App& app, int argc, const char* const* argv);
+
 }  // namespace tumble::app

@@ -44,6 +44,14 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
+    // --help and --version end here too (exit 0, CLI11 prints them).
+    if (e.get_exit_code() != 0) {
+      const std::string problem = tumble::app::subcommand_problem(app, argc, argv);
+      if (!problem.empty() && app.get_subcommands().empty()) {
+        std::cerr << "tumble: error: " << problem << "\n";
+        return 2;
+      }
+    }
     return app.exit(e);
   }
   try {

@@ -20,7 +20,9 @@ Proves that
   e = 0.5; the table that `tumble calibrate` prints has the same c_n at 0.90
   (to its 6 decimals); and c_n decreases as e increases;
 - `tumble calibrate --restitution 1.5` is refused (non-zero exit code);
-- every subcommand's --help lists the global options;
+- every subcommand's --help lists the global options; an unknown
+  subcommand (`tumble swep`) or none is refused with exit 2 naming it, the
+  nearest subcommand and the list;
 - `tumble geometry` into a folder it filled earlier is refused (exit 2)
   with the files kept, and replaces them with --overwrite;
 - `tumble calibrate --restitution 0.5 --law linear_spring_dashpot` prints
@@ -64,6 +66,13 @@ for sub in ("info", "run", "sweep", "analyze", "geometry", "calibrate", "bench")
     rc, out, err = ctx.run([sub, "--help"], global_args=())
     T.check(rc == 0 and all(o in out for o in ("--backend", "--threads", "--quiet")),
             f"{sub} --help: exit {rc}, lists --backend, --threads and --quiet")
+
+# An unknown or missing subcommand is named, with the nearest and the list.
+rc, out, err = ctx.run(["swep", "x"], global_args=())
+T.check(rc == 2 and "unknown subcommand 'swep'" in err and "did you mean 'sweep'" in err and "calibrate" in err,
+        f"tumble swep: exit {rc} (2), names it, the nearest and the list ({err.strip()[:160]!r})")
+rc, out, err = ctx.run([], global_args=("--threads", "1"))
+T.check(rc == 2 and "no subcommand given" in err and "bench" in err, f"tumble --threads 1 alone: exit {rc} (2), says so")
 
 # tumble geometry writes into a new folder and refuses a folder it (or
 # anyone) filled earlier unless --overwrite; it prints the cache file.
