@@ -99,7 +99,14 @@ bool plot_curves(const std::vector<MixingSample>& samples, const std::string& pn
   if (fits) {
     const RateFit* f[3] = {&fits->full, &fits->axial, &fits->radial};
     for (int c = 0; c < 3; ++c) {
-      if (!used[c] || !f[c]->ok) continue;
+      if (!used[c]) continue;
+      if (!f[c]->ok) {
+        // No line for a fit that failed (one at its bound would draw as a
+        // flat line and read as a result): a dashed key entry says why.
+        extra += ", \\\n     keyentry with lines dt 2 lw 1.5 lc rgb '" + std::string(kSeries[c].colour) +
+                 "' title " + gnuplot_quote("no fit: " + f[c]->message);
+        continue;
+      }
       extra += ", \\\n     [0:" + number(std::max(n_max, 1e-9)) + "] 1 - (1 - (" + number(f[c]->m0) +
                "))*exp(-(" + number(f[c]->k) + ")*x) with lines lw 1.5 lc rgb '" + kSeries[c].colour +
                "' title sprintf('fit: k = %.3g /rev, M0 = %.2f', " + number(f[c]->k) + ", " + number(f[c]->m0) + ")";

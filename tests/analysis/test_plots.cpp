@@ -4,6 +4,8 @@
 #include <catch2/catch.hpp>
 
 #include <cstdlib>
+#include <iterator>
+#include <fstream>
 #include <cmath>
 #include <filesystem>
 
@@ -67,6 +69,17 @@ TEST_CASE("mixing curves plot is written as a PNG when gnuplot exists", "[analys
   CHECK(std::system(command.c_str()) == 0);
   REQUIRE(std::filesystem::exists(path));
   CHECK(read_png(path).width == 1000);
+
+  // A failed fit is not drawn as a line; a dashed key entry says why.
+  IndexRates failed = fits;
+  failed.axial.ok = false;
+  failed.axial.message = "k reached its bound";
+  REQUIRE(plot_mixing_curves(samples, path, "failed fit", &message, failed));
+  std::ifstream script(tmp_path("curves.gp"));
+  const std::string text((std::istreambuf_iterator<char>(script)), std::istreambuf_iterator<char>());
+  CHECK_THAT(text, Catch::Matchers::Contains("keyentry with lines dt 2") &&
+                       Catch::Matchers::Contains("no fit: k reached its bound"));
+  CHECK(text.find("sprintf('fit: k = ") != std::string::npos);  // the fits that are ok still drawn
 }
 
 TEST_CASE("rate-vs-parameter plot is written, unusable fits left out", "[analysis]") {
