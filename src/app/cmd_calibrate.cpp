@@ -8,6 +8,7 @@
 
 #include "app/cli_checks.hpp"
 #include "app/commands.hpp"
+#include "laws/contact_law_names.hpp"
 #include "laws/restitution.hpp"
 
 namespace tumble::app {
@@ -24,11 +25,11 @@ Command register_calibrate(CLI::App& app) {
   cmd->add_option("--restitution", calibrate_options.restitution, "print c_n for this e")->check(CLI::Range(0.01, 1.0));
   cmd->add_option("--damping", calibrate_options.damping, "print e for this c_n")->check(non_negative_number());
   cmd->add_option("--law", calibrate_options.law, "the contact law ([contact] law; default zhou2002)")
-      ->check(CLI::IsMember({"zhou2002", "hertz_mindlin_no_slip", "linear_spring_dashpot"}));
+      ->check(CLI::IsMember(laws::contact_law_names()));
   return {cmd, [](const CommonOptions&) {
             const auto& o = calibrate_options;
-            const bool linear = o.law == "linear_spring_dashpot";
-            const laws::NormalLaw law = linear ? laws::NormalLaw::linear : laws::NormalLaw::hertz;
+            const laws::NormalLaw law = laws::normal_law_of(laws::contact_law_named(o.law));
+            const bool linear = law == laws::NormalLaw::linear;
             const char* name = linear ? "zeta" : "c_n";
             if (o.restitution >= 0) {
               std::printf("restitution %.6g -> %s %.8g\n", o.restitution, name,

@@ -3,6 +3,7 @@
 // live in case files.
 #include "config/case_sections.hpp"
 #include "core/error.hpp"
+#include "laws/contact_law_names.hpp"
 #include "laws/restitution.hpp"
 
 namespace tumble::config::detail {
@@ -26,11 +27,6 @@ DampingConfig read_damping(const Section& s) {
   return d;
 }
 
-// The normal law whose damping `restitution` is calibrated for.
-laws::NormalLaw normal_law_of(laws::ContactLaw law) {
-  return law == laws::ContactLaw::linear_spring_dashpot ? laws::NormalLaw::linear : laws::NormalLaw::hertz;
-}
-
 InteractionConfig read_interaction(const Section& s, laws::ContactLaw law) {
   InteractionConfig in;
   in.friction = s.required_number("friction", Range::at_least(0));
@@ -44,7 +40,7 @@ InteractionConfig read_interaction(const Section& s, laws::ContactLaw law) {
   }
   // The calibration integrates the contact ODE, so e -> c_n holds for the
   // force law exactly as the kernels apply it (laws/restitution.hpp).
-  const double c_n = d.damping ? *d.damping : laws::damping_from_restitution(*d.restitution, normal_law_of(law));
+  const double c_n = d.damping ? *d.damping : laws::damping_from_restitution(*d.restitution, laws::normal_law_of(law));
   in.resolved = {in.friction, in.rolling_friction, c_n, d.tangential_damping.value_or(c_n), law};
   return in;
 }
@@ -113,7 +109,7 @@ namespace {
 // place; c_t follows a new c_n unless given, as in a class table.
 laws::Interaction merged(const InteractionConfig& cls, const PairContactConfig& pc) {
   laws::Interaction in = cls.resolved;
-  const laws::NormalLaw law = normal_law_of(in.law);
+  const laws::NormalLaw law = laws::normal_law_of(in.law);
   if (pc.friction) in.mu_s = *pc.friction;
   if (pc.rolling_friction) in.mu_r = *pc.rolling_friction;
   const DampingConfig& d = pc;
@@ -167,12 +163,8 @@ void read_contacts(const Section& root, CaseConfig& c) {
   };
   // [contact] law: the law of every contact (laws/pair_params.hpp), read
   // first: the restitution of the tables below is calibrated for it.
-  c.contact_law = contact ? contact->choice("law", c.contact_law,
-                                            {"zhou2002", "hertz_mindlin_no_slip", "linear_spring_dashpot"})
-                          : c.contact_law;
-  const laws::ContactLaw law = c.contact_law == "hertz_mindlin_no_slip"   ? laws::ContactLaw::hertz_mindlin_no_slip
-                               : c.contact_law == "linear_spring_dashpot" ? laws::ContactLaw::linear_spring_dashpot
-                                                                          : laws::ContactLaw::zhou2002;
+  if (contact) c.contact_law = contact->choice("law", c.contact_law, laws::contact_law_names());
+  const laws::ContactLaw law = laws::contact_law_named(c.contact_law);
   // The linear law's stiffnesses; the Hertz laws take theirs from the
   // materials, and a stiffness given for them would suggest it mattered.
   double k_n = 0.0, k_t = 0.0;

@@ -6,6 +6,7 @@
 
 #include "config/case_reader.hpp"
 #include "config/placement_checks.hpp"
+#include "laws/contact_law_names.hpp"
 #include "core/error.hpp"
 
 namespace tumble::config {
@@ -49,34 +50,30 @@ laws::TimeStepLimits case_time_step_limits(const CaseConfig& c) {
   const double inf = std::numeric_limits<double>::infinity();
   laws::TimeStepLimits out{inf, inf, inf, inf, inf};
   const auto walls = wall_materials_in_use(c);
+  const laws::ContactLaw law = c.particle_particle.resolved.law;
   for (const UsedMaterial& u : particle_materials_in_use(c)) {
     const laws::Material& m = c.materials[static_cast<std::size_t>(u.index)].m;
     const laws::TimeStepLimits l =
         laws::time_step_limits(u.min_radius, m.density, m.youngs_modulus, m.poisson_ratio, c.characteristic_speed);
     out.rayleigh = std::min(out.rayleigh, l.rayleigh);
+    const double mass = m.density * 4.0 / 3.0 * M_PI * u.min_radius * u.min_radius * u.min_radius;
+    if (law == laws::ContactLaw::linear_spring_dashpot) {
+      // The linear law's contact time does not depend on the speed or the
+      // moduli: the shortest is that of the lightest pair, two of the
+      // smallest particles (m* = m / 2; against a wall m* = m).
+      out.hertz = std::min(out.hertz, laws::linear_contact_time(0.5 * mass, c.particle_particle.resolved.k_n));
+      continue;
+    }
     out.hertz = std::min(out.hertz, l.hertz);
     // Against a wall R* = R and m* = m (SPEC.md section 1); a stiff wall
     // makes this contact shorter than the particle-particle one.
-    const double mass = m.density * 4.0 / 3.0 * M_PI * u.min_radius * u.min_radius * u.min_radius;
     for (int w : walls) {
       const laws::Material& wm = c.materials[static_cast<std::size_t>(w)].m;
       const double y_star = laws::mix(m, wm, laws::Interaction{}).y_star;
       out.hertz = std::min(out.hertz, laws::hertz_contact_time(u.min_radius, mass, y_star, c.characteristic_speed));
     }
   }
-  if (c.contact_law == "linear_spring_dashpot") {
-    // The linear law's contact time does not depend on the speed or the
-    // moduli: the shortest is that of the lightest pair, two of the smallest
-    // particles (m* = m / 2; against a wall m* = m).
-    double contact = inf;
-    for (const UsedMaterial& u : particle_materials_in_use(c)) {
-      const laws::Material& m = c.materials[static_cast<std::size_t>(u.index)].m;
-      const double mass = m.density * 4.0 / 3.0 * M_PI * u.min_radius * u.min_radius * u.min_radius;
-      contact = std::min(contact, laws::linear_contact_time(0.5 * mass, c.particle_particle.resolved.k_n));
-    }
-    return laws::limits_from_times(out.rayleigh, contact, case_damping(c), laws::NormalLaw::linear);
-  }
-  return laws::limits_from_times(out.rayleigh, out.hertz, case_damping(c));
+  return laws::limits_from_times(out.rayleigh, out.hertz, case_damping(c), laws::normal_law_of(law));
 }
 
 std::vector<double> case_damping(const CaseConfig& c) {
@@ -96,8 +93,7 @@ std::vector<MaterialPairContact> material_pair_contacts(const CaseConfig& c) {
 
 std::string case_time_step_warning(const CaseConfig& c) {
   if (!c.time_step) return {};
-  const laws::TimeStepLimits limits = case_time_step_limits(c);
-  const std::string w = laws::restitution_warning(*c.time_step, limits, case_damping(c), limits.law);
+  const std::string w = laws::restitution_warning(*c.time_step, case_time_step_limits(c), case_damping(c));
   return w.empty() ? w : c.sources("simulation.time_step") + ": " + w;
 }
 

@@ -56,7 +56,8 @@ std::string check_time_step(double dt, const TimeStepLimits& l) {
   return text;
 }
 
-std::string restitution_warning(double dt, const TimeStepLimits& l, const std::vector<double>& damping, NormalLaw law) {
+std::string restitution_warning(double dt, const TimeStepLimits& l, const std::vector<double>& damping) {
+  const NormalLaw law = l.law;
   if (!(dt > l.restitution)) return {};
   double worst = 0.0, e_worst = 1.0;
   for (double c_n : damping) {

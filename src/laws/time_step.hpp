@@ -48,7 +48,7 @@ std::string check_time_step(double dt, const TimeStepLimits& limits);
 
 // Empty when dt keeps the restitution within restitution_tolerance, else a
 // warning that says by how much it may miss and which step would not.
-std::string restitution_warning(double dt, const TimeStepLimits& limits, const std::vector<double>& damping,
-                                NormalLaw law = NormalLaw::hertz);
+// The normal law is the limits' own (TimeStepLimits::law).
+std::string restitution_warning(double dt, const TimeStepLimits& limits, const std::vector<double>& damping);
 
 }  // namespace tumble::laws
