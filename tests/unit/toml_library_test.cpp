@@ -13,6 +13,8 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
+#include <utility>
 
 #include <toml++/toml.h>
 
@@ -59,13 +61,19 @@ bool toml_plus_plus_whitespace(char32_t c) {
          (c >= 0x205F && c <= 0x2060) || c == 0x3000 || c == 0xFEFF;
 }
 
+// Every code point of the mishandled range, with its UTF-8.
+std::vector<std::pair<char32_t, std::string>> affected_characters() {
+  std::vector<std::pair<char32_t, std::string>> out;
+  for (char32_t c = 0xA1; c <= 0xFEFE; ++c)
+    if (!is_surrogate(c) && !toml_plus_plus_whitespace(c)) out.emplace_back(c, utf8(c));
+  return out;
+}
+
 }  // namespace
 
 TEST_CASE("the linked toml++ refuses every non-ASCII character between tokens", "[unit][config]") {
   int refused = 0, tried = 0;
-  for (char32_t c = 0xA1; c <= 0xFEFE; ++c) {
-    if (is_surrogate(c) || toml_plus_plus_whitespace(c)) continue;
-    const std::string ch = utf8(c);
+  for (const auto& [c, ch] : affected_characters()) {
     ++tried;
     const bool after_value = parses("a = 1" + ch + "\n");
     const bool before_key = parses(ch + "a = 1\n");
@@ -83,9 +91,7 @@ TEST_CASE("the linked toml++ refuses every non-ASCII character between tokens", 
 
 TEST_CASE("the linked toml++ keeps every non-ASCII character inside strings and comments", "[unit][config]") {
   int kept = 0, tried = 0;
-  for (char32_t c = 0xA1; c <= 0xFEFE; ++c) {
-    if (is_surrogate(c) || toml_plus_plus_whitespace(c)) continue;
-    const std::string ch = utf8(c);
+  for (const auto& [c, ch] : affected_characters()) {
     ++tried;
     bool ok = true;
     try {
