@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <climits>
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -21,6 +22,9 @@ static_assert(sizeof(int) == 4, "species is stored as int32");
 static_assert(sizeof(long long) == 8, "id is stored as int64");
 
 constexpr const char* format_tag = "tumble snapshot 1";
+// The explicit connectivity of the Polyvertex grid (0 .. n-1); frames written
+// before it existed lack it and are listed without one (xdmf.cpp).
+constexpr const char* kVertexCells = "vertex_cells";
 
 hdf5::Shape vectors(std::size_t n) { return {{n, 3}}; }
 hdf5::Shape scalars(std::size_t n) { return {{n}}; }
@@ -136,6 +140,14 @@ void write_snapshot(const std::string& path, const SnapshotFrame& s) {
     f.write_dataset("radius", hdf5::Element::float64, scalars(s.n), s.radius.data());
     f.write_dataset("species", hdf5::Element::int32, scalars(s.n), s.species.data());
     f.write_dataset("id", hdf5::Element::int64, scalars(s.n), s.id.data());
+    // Each particle its own vertex cell, listed explicitly: ParaView's Xdmf3
+    // readers make no cells of a Polyvertex topology without connectivity
+    // (its legacy XDMF reader does), so Points and Point Gaussian drew nothing.
+    if (s.n > static_cast<std::size_t>(INT32_MAX))
+      throw std::runtime_error("snapshot " + path + ": more than 2^31 particles do not fit int32 vertex cells");
+    std::vector<std::int32_t> cells(s.n);
+    for (std::size_t i = 0; i < s.n; ++i) cells[i] = static_cast<std::int32_t>(i);
+    f.write_dataset(kVertexCells, hdf5::Element::int32, scalars(s.n), cells.data());
     f.write_attribute("time", s.time);
     f.write_attribute("revolutions", s.revolutions);
     f.write_attribute("step", static_cast<std::int64_t>(s.step));
@@ -228,7 +240,7 @@ SnapshotSeries SnapshotSeries::reopen(std::string directory, std::string basenam
       sizes.push_back({name, f.dataset_info("surface_" + name + "_points").shape.dims.at(0),
                        f.dataset_info("surface_" + name + "_triangles").shape.dims.at(0)});
     series.add_entry(found.index, found.name, f.read_double_attribute("time"), step,
-                     static_cast<std::size_t>(f.read_int64_attribute("n")), sizes);
+                     static_cast<std::size_t>(f.read_int64_attribute("n")), f.has_dataset(kVertexCells), sizes);
     series.next_index_ = found.index + 1;
   }
   // The .xdmf first, so that a crash between the two steps leaves only
@@ -255,8 +267,8 @@ void SnapshotSeries::remove(const std::string& directory, const std::string& bas
 }
 
 void SnapshotSeries::add_entry(std::size_t index, const std::string& file, double time, long step, std::size_t n,
-                               const std::vector<SurfaceSize>& sizes) {
-  Entry e{index, file, time, step, n, {}};
+                               bool vertex_cells, const std::vector<SurfaceSize>& sizes) {
+  Entry e{index, file, time, step, n, vertex_cells, {}};
   for (const SurfaceSize& z : sizes) {
     auto it = std::find(surface_names_.begin(), surface_names_.end(), z.name);
     if (it == surface_names_.end()) {
@@ -276,7 +288,7 @@ std::string SnapshotSeries::append(const SnapshotFrame& frame) {
   write_snapshot(path, frame);
   std::vector<SurfaceSize> sizes;
   for (const SnapshotSurface& m : frame.surfaces) sizes.push_back({m.name, m.points.size() / 3, m.triangles.size() / 3});
-  add_entry(next_index_, name, frame.time, frame.step, frame.n, sizes);
+  add_entry(next_index_, name, frame.time, frame.step, frame.n, true, sizes);
   ++next_index_;
   write_xdmf();
   return path;
@@ -292,7 +304,7 @@ std::string SnapshotSeries::xdmf_path() const { return (fs::path(directory_) / (
 
 void SnapshotSeries::write_xdmf() const {
   std::vector<XdmfFrame> frames;
-  for (const Entry& e : entries_) frames.push_back({e.file, e.time, e.n});
+  for (const Entry& e : entries_) frames.push_back({e.file, e.time, e.n, e.vertex_cells});
   write_file_atomically(xdmf_path(), xdmf_text(basename_, frames));
   // One series per turning surface, over the frames that hold it.
   for (std::size_t k = 0; k < surface_names_.size(); ++k) {

@@ -99,6 +99,7 @@ class SnapshotSeries {
     double time;
     long step;
     std::size_t n;
+    bool vertex_cells;  // the frame holds the vertex_cells dataset
     std::vector<std::array<std::size_t, 3>> surfaces;  // per surface index in surface_names_: points, triangles, present
   };
   struct SurfaceSize {
@@ -106,7 +107,7 @@ class SnapshotSeries {
     std::size_t points, triangles;
   };
   void add_entry(std::size_t index, const std::string& file, double time, long step, std::size_t n,
-                 const std::vector<SurfaceSize>& sizes);
+                 bool vertex_cells, const std::vector<SurfaceSize>& sizes);
   struct Continue {};
   SnapshotSeries(Continue, std::string directory, std::string basename);
   void write_xdmf() const;

@@ -67,9 +67,17 @@ std::string xdmf_text(const std::string& series_name, const std::vector<XdmfFram
     const std::string file = xml_escaped(f.h5_file);
     x << "      <Grid Name=\"" << file << "\" GridType=\"Uniform\">\n"
       << "        <Time Value=\"" << exact(f.time) << "\"/>\n"
-      // Polyvertex without connectivity: every point is its own vertex cell.
-      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << f.n << "\"/>\n"
-      << "        <Geometry GeometryType=\"XYZ\">\n";
+      << "        <Topology TopologyType=\"Polyvertex\" NumberOfElements=\"" << f.n << "\" NodesPerElement=\"1\"";
+    if (f.vertex_cells) {
+      // Every point its own vertex cell, listed: ParaView's Xdmf3 readers
+      // need the connectivity; the legacy XDMF reader would make it up.
+      x << ">\n";
+      data_item(x, file, "vertex_cells", f.n, 1, "Int", 4);
+      x << "        </Topology>\n";
+    } else {
+      x << "/>\n";  // a frame from before vertex_cells: legacy reader only
+    }
+    x << "        <Geometry GeometryType=\"XYZ\">\n";
     data_item(x, file, "position", f.n, 3, "Float", 8);
     x << "        </Geometry>\n";
     for (const Field& a : fields) {

@@ -15,6 +15,7 @@ struct XdmfFrame {
   std::string h5_file;  // file name relative to the .xdmf file
   double time = 0;      // simulated time [s]
   std::size_t n = 0;    // number of particles
+  bool vertex_cells = true;  // the file holds vertex_cells (0..n-1), the explicit connectivity
 };
 
 // XDMF 2 text of a temporal collection of Polyvertex grids; the datasets it

@@ -35,6 +35,7 @@ set(cli_tests
   bench              bench_command.py       300
   resume_refuses_changed_case resume_changed_case.py 600
   interrupt_resume   interrupt_resume.py    600
+  paraview_readers   paraview_readers.py    600
   study_tiny         study_tiny.py          1800)
 
 list(LENGTH cli_tests cli_count)

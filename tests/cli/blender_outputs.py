@@ -146,7 +146,8 @@ for k, path in enumerate(frames):
     with h5py.File(path, "r") as f:
         pose = {"rotation_matrix", "rotation_axis", "rotation_centre", "surface_vessel_points",
                 "surface_vessel_triangles", "surface_baffle_points", "surface_baffle_triangles"}
-        T.check(set(f.keys()) == set(fields3) | {"radius", "species", "id"} | pose, f"{name}: datasets {sorted(f.keys())}")
+        T.check(set(f.keys()) == set(fields3) | {"radius", "species", "id", "vertex_cells"} | pose,
+                f"{name}: datasets {sorted(f.keys())}")
         n = int(f.attrs["n"])
         T.check(n == n_expected, f"{name}: n = {n} is the case's count {n_expected}")
         T.check(T.attr_text(f.attrs["format"]) == "tumble snapshot 1", f"{name}: format attribute")
@@ -155,6 +156,8 @@ for k, path in enumerate(frames):
         T.check(f["radius"].shape == (n,) and f["radius"].dtype == np.float64, f"{name}: radius is ({n},) float64")
         T.check(f["species"].shape == (n,) and f["species"].dtype == np.int32, f"{name}: species is ({n},) int32")
         T.check(f["id"].shape == (n,) and f["id"].dtype == np.int64, f"{name}: id is ({n},) int64")
+        T.check(f["vertex_cells"].dtype == np.int32 and np.array_equal(f["vertex_cells"][()], np.arange(n)),
+                f"{name}: vertex_cells is 0 .. n-1, int32")
         sp, ids = f["species"][()], f["id"][()]
         x, xb = f["position"][()], f["position_body"][()]
         T.check(np.all(np.isfinite(x)) and np.all(np.isfinite(f["velocity"][()])), f"{name}: finite state")

@@ -32,6 +32,8 @@ FIELDS = {
     "species": ("<i4", 0),
     "id": ("<i8", 0),
 }
+# The Polyvertex connectivity (0 .. n-1), named by the Topology, not an Attribute.
+DATASETS = dict(FIELDS, vertex_cells=("<i4", 0))
 XDMF_TYPES = {"<f8": ("Float", "8"), "<i4": ("Int", "4"), "<i8": ("Int", "8")}
 
 problems = []
@@ -62,6 +64,7 @@ def expected_frame(k):
         "radius": 1e-3 * (1 + i % 3).astype(np.float64),
         "species": (i % 2).astype(np.int32),
         "id": (10**12 + i).astype(np.int64),
+        "vertex_cells": i.astype(np.int32),
     }
 
 
@@ -70,8 +73,8 @@ def check_frame(path, k):
     exp = expected_frame(k)
     n = exp["n"]
     with h5py.File(path, "r") as f:
-        if set(f.keys()) != set(FIELDS):
-            fail(f"{name}: datasets {sorted(f.keys())}, expected {sorted(FIELDS)}")
+        if set(f.keys()) != set(DATASETS):
+            fail(f"{name}: datasets {sorted(f.keys())}, expected {sorted(DATASETS)}")
         attrs = dict(f.attrs)
         fmt = attrs.get("format")
         if isinstance(fmt, bytes):
@@ -86,7 +89,7 @@ def check_frame(path, k):
             v = attrs.get(key)
             if v is None or np.asarray(v).dtype != np.int64 or int(v) != want:
                 fail(f"{name}: attribute {key} = {v!r}, expected {want} (int64)")
-        for field, (dtype, comps) in FIELDS.items():
+        for field, (dtype, comps) in DATASETS.items():
             if field not in f:
                 continue
             d = f[field]
@@ -123,22 +126,25 @@ def check_xdmf(directory):
         if time is None or float(time.get("Value", "nan")) != exp["time"]:
             fail(f"{where}: time {None if time is None else time.get('Value')}, expected {exp['time']!r}")
         topo = grid.find("Topology")
-        if topo is None or topo.get("TopologyType") != "Polyvertex" or topo.get("NumberOfElements") != str(exp["n"]):
-            fail(f"{where}: topology is not a Polyvertex of {exp['n']} points")
+        if (topo is None or topo.get("TopologyType") != "Polyvertex" or topo.get("NumberOfElements") != str(exp["n"])
+                or topo.get("NodesPerElement") != "1"):
+            fail(f"{where}: topology is not a Polyvertex of {exp['n']} one-node cells")
+        connectivity = topo.find("DataItem") if topo is not None else None
         geometry = grid.find("Geometry")
         if geometry is None or geometry.get("GeometryType") != "XYZ":
             fail(f"{where}: no XYZ geometry")
-        named = {"position": geometry.find("DataItem") if geometry is not None else None}
+        named = {"position": geometry.find("DataItem") if geometry is not None else None,
+                 "vertex_cells": connectivity}
         for attribute in grid.findall("Attribute"):
             comps = FIELDS.get(attribute.get("Name"), (None, None))[1]
             want_type = "Vector" if comps == 3 else "Scalar"
             if attribute.get("AttributeType") != want_type or attribute.get("Center") != "Node":
                 fail(f"{where}: attribute {attribute.get('Name')} is not a {want_type} on nodes")
             named[attribute.get("Name")] = attribute.find("DataItem")
-        if set(named) != set(FIELDS):
-            fail(f"{where}: describes {sorted(named)}, expected {sorted(FIELDS)}")
+        if set(named) != set(DATASETS):
+            fail(f"{where}: describes {sorted(named)}, expected {sorted(DATASETS)}")
         for field, item in named.items():
-            if item is None or field not in FIELDS:
+            if item is None or field not in DATASETS:
                 fail(f"{where}: '{field}' has no DataItem or is unknown")
                 continue
             file_name, _, dataset = item.text.strip().partition(":/")

@@ -1,0 +1,201 @@
+#!/usr/bin/env python3
+"""cli_paraview_readers: a blender run's snapshot series opened by ParaView's
+own readers, as a user opens it, and checked against the HDF5 files.
+
+Runs the tiny blender case (300 beads, half a revolution, 5 frames) and
+opens snapshots/particles.xdmf, vessel.xdmf and baffle.xdmf with each of
+ParaView's three XDMF readers (the legacy `XDMFReader` and the Xdmf3
+readers `Xdmf3ReaderS` and `Xdmf3ReaderT`; Debian's python3-paraview, in
+process, no display needed). For every reader and every frame:
+
+- the reader's time steps are the frames' `time` attributes (to 1e-12 s);
+- particles: as many points as the frame's `n` and as many cells (each
+  particle a vertex cell: without explicit connectivity the Xdmf3 readers
+  made 0 cells, so nothing was drawn), the points equal to the `position`
+  dataset, and every attribute (velocity, angular_velocity, position_body,
+  radius, species, id) present with the stored values and components;
+- vessel and baffle: the frame's triangles and points, the points equal to
+  surface_<name>_points (the surfaces turn with the bed).
+
+Then scripts/paraview-picture draws the first and last frames (under
+xvfb-run when there is no display): two PNGs of the stated size, different
+from each other, each showing beads of both species colours.
+
+Needs python3-paraview and xvfb (scripts/bootstrap installs them); without
+them the test fails saying so rather than being skipped.
+"""
+import glob
+import os
+
+import clitest as T
+
+h5py, np = T.import_h5py()
+try:
+    from paraview import servermanager as sm
+    import paraview.simple as pv
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+except ImportError as e:  # a missing module must fail the test, not skip it
+    T.fatal(f"cannot import ParaView's Python modules ({e}); install python3-paraview")
+
+ctx = T.Context()
+run = ctx.path("run")
+ctx.run_blender(run)
+snapshots = os.path.join(run, "snapshots")
+frames = sorted(glob.glob(os.path.join(snapshots, "particles_*.h5")))
+T.check(len(frames) == 5, f"{len(frames)} snapshot frames (expected 5)")
+
+stored = []
+for path in frames:
+    with h5py.File(path, "r") as f:
+        stored.append({"time": float(f.attrs["time"]), "n": int(f.attrs["n"]),
+                       **{k: f[k][()] for k in f.keys()}})
+times = [s["time"] for s in stored]
+ATTRIBUTES = ("velocity", "angular_velocity", "position_body", "radius", "species", "id")
+
+READERS = {
+    "XDMFReader": lambda path: pv.XDMFReader(FileNames=[path]),
+    "Xdmf3ReaderS": lambda path: pv.Xdmf3ReaderS(FileName=[path]),
+    "Xdmf3ReaderT": lambda path: pv.Xdmf3ReaderT(FileName=[path]),
+}
+
+
+def dataset_at(reader, time):
+    """The reader's output at `time` as one vtkDataSet (first block of a
+    multiblock, which is how the readers deliver a uniform grid)."""
+    reader.UpdatePipeline(time)
+    data = sm.Fetch(reader)
+    while data is not None and data.IsA("vtkMultiBlockDataSet"):
+        data = data.GetBlock(0)
+    return data
+
+
+def close(a, b, tol):
+    return a.shape == b.shape and bool(np.all(np.abs(a.astype(float) - b.astype(float)) <= tol))
+
+
+for reader_name, make in READERS.items():
+    # An absolute path: the Xdmf3 readers join a bare file name to its HDF5
+    # names without a separator ("particles.xdmfparticles_000000.h5").
+    reader = make(os.path.join(snapshots, "particles.xdmf"))
+    steps = list(reader.TimestepValues)
+    T.check(len(steps) == len(times) and all(abs(a - b) <= 1e-12 for a, b in zip(steps, times)),
+            f"{reader_name}: particles.xdmf time steps are the frames' times ({len(steps)} of {len(times)})")
+    for k, s in enumerate(stored):
+        where = f"{reader_name}: particles frame {k}"
+        data = dataset_at(reader, s["time"])
+        if not T.check(data is not None, f"{where}: the reader delivers a data set"):
+            continue
+        n = s["n"]
+        T.check(data.GetNumberOfPoints() == n, f"{where}: {data.GetNumberOfPoints()} points (expected {n})")
+        T.check(data.GetNumberOfCells() == n, f"{where}: {data.GetNumberOfCells()} cells (expected {n}: one vertex each)")
+        if data.GetNumberOfPoints() == n:
+            points = vtk_to_numpy(data.GetPoints().GetData())
+            T.check(close(points, s["position"], 0.0), f"{where}: points are the stored positions")
+        point_data = data.GetPointData()
+        for name in ATTRIBUTES:
+            array = point_data.GetArray(name)
+            if not T.check(array is not None, f"{where}: attribute '{name}' present"):
+                continue
+            values = vtk_to_numpy(array)
+            want = s[name]
+            T.check(values.shape == want.shape, f"{where}: '{name}' shape {values.shape} (expected {want.shape})")
+            T.check(close(values, want, 0.0), f"{where}: '{name}' values are the stored ones")
+    pv.Delete(reader)
+
+    for surface in ("vessel", "baffle"):
+        reader = make(os.path.join(snapshots, f"{surface}.xdmf"))
+        steps = list(reader.TimestepValues)
+        T.check(len(steps) == len(times) and all(abs(a - b) <= 1e-12 for a, b in zip(steps, times)),
+                f"{reader_name}: {surface}.xdmf time steps are the frames' times")
+        for k, s in enumerate(stored):
+            where = f"{reader_name}: {surface} frame {k}"
+            data = dataset_at(reader, s["time"])
+            if not T.check(data is not None, f"{where}: the reader delivers a data set"):
+                continue
+            pts, tri = s[f"surface_{surface}_points"], s[f"surface_{surface}_triangles"]
+            T.check(data.GetNumberOfCells() == len(tri), f"{where}: {data.GetNumberOfCells()} triangles (expected {len(tri)})")
+            T.check(data.GetNumberOfPoints() == len(pts) and
+                    close(vtk_to_numpy(data.GetPoints().GetData()), pts, 0.0),
+                    f"{where}: points are the stored surface points (turned to this frame)")
+        # The surface must turn: the first and last frames' points differ.
+        T.check(not np.array_equal(stored[0][f"surface_{surface}_points"], stored[-1][f"surface_{surface}_points"]),
+                f"{surface}: the surface points turn between the first and last frame")
+        pv.Delete(reader)
+
+# ------------------------------------------------- scripts/paraview-picture
+import struct
+import subprocess
+import zlib
+
+pictures = ctx.path("pictures")
+script = os.path.join(T.REPO, "scripts", "paraview-picture")
+p = subprocess.run([script, run, "--out", pictures, "--size", "640", "480"], capture_output=True, text=True,
+                   timeout=300)
+print(p.stdout[-2000:], p.stderr[-2000:])
+T.check(p.returncode == 0, f"scripts/paraview-picture: exit code {p.returncode}")
+names = sorted(glob.glob(os.path.join(pictures, "paraview_rev*.png")))
+T.check([os.path.basename(n) for n in names] == ["paraview_rev00.000.png", "paraview_rev00.500.png"],
+        f"paraview-picture wrote the first and last frames ({[os.path.basename(n) for n in names]})")
+
+
+def png_pixels(path):
+    """(width, height, rows of RGB(A) bytes) of an 8-bit RGB or RGBA PNG,
+    decoded here (zlib and the five PNG filters) so the check needs no
+    imaging library."""
+    data = open(path, "rb").read()
+    if data[:8] != T.PNG_SIGNATURE:
+        return None
+    pos, idat, width = 8, b"", 0
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
+            if depth != 8 or colour not in (2, 6):
+                return None
+            bpp = 3 if colour == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    raw, stride, rows, prev = zlib.decompress(idat), width * bpp, [], bytearray(width * bpp)
+    for y in range(height):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(bytes(line))
+        prev = line
+    return width, height, bpp, rows
+
+
+def coloured(decoded, rgb, tol=60):
+    """Pixels near the colour rgb (the spheres are shaded, so a wide tolerance)."""
+    width, height, bpp, rows = decoded
+    count = 0
+    for row in rows:
+        for x in range(0, width * bpp, bpp):
+            if all(abs(row[x + c] - rgb[c]) <= tol for c in range(3)):
+                count += 1
+    return count
+
+
+decoded = [png_pixels(n) for n in names]
+for name, d in zip(names, decoded):
+    base = os.path.basename(name)
+    if not T.check(d is not None and d[0] == 640 and d[1] == 480, f"{base}: an 8-bit PNG of 640 x 480"):
+        continue
+    blue, orange = coloured(d, (31, 119, 180)), coloured(d, (255, 127, 14))
+    T.check(blue > 200 and orange > 200, f"{base}: beads of both species drawn ({blue} blue, {orange} orange pixels)")
+if len(decoded) == 2 and all(decoded):
+    T.check(decoded[0][3] != decoded[1][3], "the two frames' pictures differ (the vessel and bed turned)")
+
+T.finish()
