@@ -10,6 +10,8 @@ set(analysis_sources
   time_series.cpp
   drive_series.cpp
   pattern_picture.cpp
+  section_outline.cpp
+  pattern_figure.cpp
   gnuplot_runner.cpp
   plots.cpp)
 target_sources(tumble_host PRIVATE ${analysis_sources})

@@ -9,21 +9,6 @@ namespace {
 
 constexpr double kMaxPixels = 16384.0;
 
-struct ImageAxes {
-  Vec3 right, upward, normal;
-};
-
-ImageAxes image_axes(const AxisFrame& frame, const SliceSpec& slice) {
-  const Vec3 up = normalised(slice.up, "picture 'up' direction");
-  const double a = dot(up, frame.axis);
-  const Vec3 perp{up[0] - a * frame.axis[0], up[1] - a * frame.axis[1], up[2] - a * frame.axis[2]};
-  if (!(std::sqrt(dot(perp, perp)) > 1e-6))
-    throw std::invalid_argument("picture 'up' direction is parallel to the rotation axis");
-  const Vec3 upward = normalised(perp, "picture 'up' direction");
-  if (slice.kind == SliceKind::radial) return {cross(upward, frame.axis), upward, frame.axis};
-  return {frame.axis, upward, cross(frame.axis, upward)};
-}
-
 int pixels(double extent, double metres_per_pixel, const char* what) {
   if (!std::isfinite(extent) || !(extent > 0.0))
     throw std::invalid_argument(std::string("picture ") + what + " must be positive");
@@ -34,6 +19,18 @@ int pixels(double extent, double metres_per_pixel, const char* what) {
 }
 
 }  // namespace
+
+PictureAxes picture_axes(const Vec3& axis_in, const SliceSpec& slice) {
+  const Vec3 axis = normalised(axis_in, "rotation axis");
+  const Vec3 up = normalised(slice.up, "picture 'up' direction");
+  const double a = dot(up, axis);
+  const Vec3 perp{up[0] - a * axis[0], up[1] - a * axis[1], up[2] - a * axis[2]};
+  if (!(std::sqrt(dot(perp, perp)) > 1e-6))
+    throw std::invalid_argument("picture 'up' direction is parallel to the rotation axis");
+  const Vec3 upward = normalised(perp, "picture 'up' direction");
+  if (slice.kind == SliceKind::radial) return {cross(upward, axis), upward, axis};
+  return {axis, upward, cross(axis, upward)};
+}
 
 std::pair<int, int> picture_size(const SliceSpec& slice) {
   if (!std::isfinite(slice.metres_per_pixel) || !(slice.metres_per_pixel > 0.0))
@@ -57,8 +54,7 @@ io::RgbImage render_cross_section(const Positions& positions, const std::vector<
   if (radius.empty() && !(std::isfinite(slice.default_radius) && slice.default_radius > 0.0))
     throw std::invalid_argument("picture: no radii given and default_radius is not positive");
   const auto [width, height] = picture_size(slice);
-  const AxisFrame frame = make_axis_frame(axis, centre);
-  const ImageAxes ax = image_axes(frame, slice);
+  const PictureAxes ax = picture_axes(make_axis_frame(axis, centre).axis, slice);
   const double mpp = slice.metres_per_pixel;
   const double u_min = -0.5 * width * mpp;
   const double v_max = 0.5 * height * mpp;

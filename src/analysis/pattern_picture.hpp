@@ -37,6 +37,13 @@ struct SliceSpec {
   double default_radius = 0.0;   // m, disc radius when no radii are given
 };
 
+// The picture's axes in the body frame (as described above): right, upward
+// and normal, unit vectors; throws std::invalid_argument for a bad `up`.
+struct PictureAxes {
+  Vec3 right, upward, normal;
+};
+PictureAxes picture_axes(const Vec3& axis, const SliceSpec& slice);
+
 // Pixel size of the picture; throws std::invalid_argument for a bad spec
 // (sizes <= 0, more than 16384 px a side).
 std::pair<int, int> picture_size(const SliceSpec& slice);

@@ -1,18 +1,29 @@
 // app/blender_pictures: the radial and axial pattern pictures of a blender
-// run (SPEC.md section 5): at which revolutions they are taken and how they
+// run (SPEC.md section 5): at which revolutions they are taken, how they
 // are framed (one square view, the same for every picture of a run, wide
-// enough for the whole tote at any orientation). The drawing itself is
-// analysis/pattern_picture's. Host only, no Kokkos.
+// enough for the whole tote at any orientation) and labelled (the run, the
+// revolution and time, the plane, the vessel and baffle outline in it, a
+// scale bar, the species colours). The drawing itself is analysis/
+// pattern_picture's, section_outline's and pattern_figure's. Host only.
 #pragma once
 #include <array>
 #include <string>
 #include <vector>
 
 #include "config/case_file.hpp"
+#include "geometry/surface_export.hpp"
 #include "integration/checkpoint_data.hpp"
 #include "model/rotation_schedule.hpp"
 
 namespace tumble::app {
+
+// A surface of the turning body, exact (geometry/exact_surfaces), body frame:
+// shown with the particles in the snapshots, cut by the pictures' planes.
+struct BodySurface {
+  std::string name;  // "vessel" or "baffle"
+  geometry::SurfaceMesh mesh;
+};
+std::vector<BodySurface> body_surfaces(const config::BlenderConfig& b);
 
 // The case's pictures_at, or {0, half-way, end} when it lists none.
 std::vector<double> picture_revolutions(const config::BlenderConfig& b);
@@ -22,10 +33,20 @@ std::vector<double> picture_revolutions(const config::BlenderConfig& b);
 // with a 25 % margin.
 double picture_extent(const geometry::ToteParams& tote);
 
+// What the pictures say besides the beads.
+struct PictureLabels {
+  std::string title;  // the run: its case and what differs from the file
+  double time = 0;    // simulated time, s
+  const std::vector<BodySurface>& surfaces;
+};
+
 // Writes <dir>/radial_revNN.NNN.png and <dir>/axial_revNN.NNN.png from body-
-// frame positions `body` (in h's order) and h's species and radii.
-void write_pictures(const std::vector<std::array<double, 3>>& body, const HostParticles& h,
-                    const RotationSchedule& rotation, const config::BlenderConfig& b, double revolutions,
-                    const std::string& dir);
+// frame positions `body` (in h's order) and h's species and radii, each
+// with its layer and gnuplot script in <dir>/layers/. Returns "" or, when a
+// figure could not be labelled (no gnuplot), why (the bare picture is
+// written then).
+std::string write_pictures(const std::vector<std::array<double, 3>>& body, const HostParticles& h,
+                           const RotationSchedule& rotation, const config::BlenderConfig& b, double revolutions,
+                           const PictureLabels& labels, const std::string& dir);
 
 }  // namespace tumble::app

@@ -53,16 +53,6 @@ io::SnapshotFrame make_frame(const HostParticles& h, const std::vector<std::arra
 }
 
 // The turning surfaces in the body frame, built once from the case.
-struct BodySurface {
-  std::string name;
-  geometry::SurfaceMesh mesh;
-};
-std::vector<BodySurface> body_surfaces(const config::BlenderConfig& b) {
-  std::vector<BodySurface> out{{"vessel", geometry::tote_surface(b.tote)}};
-  if (b.baffle_enabled) out.push_back({"baffle", geometry::baffle_surface(b.baffle)});
-  return out;
-}
-
 // The body's pose and its surfaces at this frame, in the lab frame:
 // x_lab = Rot (x_body - c) + c, as the walls turn (walls/wall_spec.hpp).
 void add_pose(io::SnapshotFrame& f, const std::vector<BodySurface>& surfaces, const BodyMotion& m, double angle) {
@@ -140,6 +130,7 @@ class BlenderRun {
   long steps_at_start_ = 0;
   double settle_energy_ = -1;  // mean kinetic energy per particle when settling ended (this invocation)
   bool settled_quiet_ = false;
+  bool picture_note_given_ = false;  // the labels' failure is noted once a run
 
   void save(const std::string& path) {
     progress_.phase = phase_name(phase_);
@@ -363,7 +354,14 @@ void BlenderRun::observe(double n_rev, bool force_all) {
     add_pose(frame, surfaces_, engine_.body_motion(), rotation_.angle_at(engine_.time()));
     snapshots_->append(frame);
   }
-  if (events_.pictures_due(n_rev) > 0) write_pictures(body, h, world_.model.rotation, b_, n_rev, paths_.pictures());
+  if (events_.pictures_due(n_rev) > 0) {
+    const PictureLabels labels{plot_title(), engine_.time(), surfaces_};
+    const std::string problem = write_pictures(body, h, world_.model.rotation, b_, n_rev, labels, paths_.pictures());
+    if (!problem.empty() && !picture_note_given_) {
+      std::cerr << "note: pattern pictures drawn without their labels (" << problem << ")\n";
+      picture_note_given_ = true;
+    }
+  }
 }
 
 // summary.json: the run in one small machine-readable file (for sweeps,

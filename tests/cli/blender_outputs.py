@@ -89,9 +89,32 @@ else:
     print("note: gnuplot not installed; mixing.png not required")
 pictures = sorted(os.listdir(os.path.join(run, "pictures")))
 want_pictures = sorted(f"{k}_rev{r:06.3f}.png" for k in ("radial", "axial") for r in case["analysis"]["pictures_at"])
-T.check(pictures == want_pictures, f"pictures/ holds {pictures}, expected {want_pictures}")
-for p in pictures:
-    T.check(T.is_png(os.path.join(run, "pictures", p)), f"pictures/{p} is a PNG")
+T.check(pictures == sorted(want_pictures + ["layers"]), f"pictures/ holds {pictures}, expected {want_pictures} and layers/")
+layers = sorted(os.listdir(os.path.join(run, "pictures", "layers")))
+T.check(layers == sorted(want_pictures + [p[:-4] + ".gp" for p in want_pictures]),
+        f"pictures/layers/ holds each picture's layer and gnuplot script ({layers})")
+VESSEL_GREY, BAFFLE_BLACK = (110, 110, 110), (20, 20, 20)
+for p in want_pictures:
+    figure, layer = os.path.join(run, "pictures", p), os.path.join(run, "pictures", "layers", p)
+    T.check(T.is_png(figure) and T.is_png(layer), f"pictures/{p} and its layer are PNGs")
+    bare = T.png_pixels(layer)
+    if bare:
+        # The wall outline where the plane cuts the vessel and the baffle.
+        T.check(T.count_colour(bare, VESSEL_GREY) > 500 and T.count_colour(bare, BAFFLE_BLACK) > 100,
+                f"layers/{p}: the vessel and baffle sections are drawn ({T.count_colour(bare, VESSEL_GREY)} grey, "
+                f"{T.count_colour(bare, BAFFLE_BLACK)} black pixels)")
+    if shutil.which("gnuplot"):
+        drawn = T.png_pixels(figure)
+        T.check(drawn is not None and bare is not None and drawn[0] > bare[0] and drawn[1] > bare[1],
+                f"pictures/{p}: the labelled figure, larger than its layer")
+        with open(os.path.join(run, "pictures", "layers", p[:-4] + ".gp")) as f:
+            script = f.read()
+        r = float(p.split("_rev")[1][:-4])
+        kind = p.split("_")[0]
+        for want in (f"tumble: {T.TINY_BLENDER}", f"{kind} pattern at revolution {r:.3f} (t = ", "beads within 7.5 mm",
+                     " mm' at ", "title 'species A'", "title 'species B'",
+                     "title 'vessel (section)'", "title 'baffle (section)'", "set size ratio -1"):
+            T.check(want in script, f"layers/{p[:-4]}.gp says {want!r}")
 
 # ---------------------------------------------------------------- mixing.csv
 header, rows = T.read_csv(os.path.join(run, "mixing.csv"))
@@ -344,7 +367,7 @@ rc, sout, serr = ctx.run(["run", T.TINY_BLENDER, "--out", short, *ctx.blender_ar
                           "--set", "fill.settle_time=0.06"])
 T.check(rc == 0, f"--set blender.revolutions=0.25 alone runs (pictures_at lists 0.5; rc {rc})")
 T.check("pictures_at 0.5 lie past the end" in serr, "a picture revolution past the end is noted")
-T.check(sorted(os.listdir(os.path.join(short, "pictures"))) == ["axial_rev00.000.png", "radial_rev00.000.png"],
+T.check(sorted(os.listdir(os.path.join(short, "pictures"))) == ["axial_rev00.000.png", "layers", "radial_rev00.000.png"],
         "only the pictures within the run are drawn")
 # ... and settling cut short by fill.settle_time (0.06 s) is warned about
 T.check("warning: settling stopped at its time limit" in serr and "raise fill.settle_time" in serr,

@@ -10,6 +10,8 @@ at the first, so one run reports everything that is wrong. `finish()` exits 1
 if any check failed (CTest then reports the test as failed), 0 otherwise.
 """
 import hashlib
+import struct
+import zlib
 import os
 import shlex
 import shutil
@@ -153,6 +155,56 @@ def is_png(path):
             return f.read(8) == PNG_SIGNATURE
     except OSError:
         return False
+
+
+def png_pixels(path):
+    """(width, height, rows of RGB(A) bytes) of an 8-bit RGB or RGBA PNG,
+    decoded here (zlib and the five PNG filters) so the check needs no
+    imaging library."""
+    data = open(path, "rb").read()
+    if data[:8] != PNG_SIGNATURE:
+        return None
+    pos, idat, width = 8, b"", 0
+    while pos < len(data):
+        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
+        body = data[pos + 8:pos + 8 + length]
+        if kind == b"IHDR":
+            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
+            if depth != 8 or colour not in (2, 6):
+                return None
+            bpp = 3 if colour == 2 else 4
+        elif kind == b"IDAT":
+            idat += body
+        pos += 12 + length
+    raw, stride, rows, prev = zlib.decompress(idat), width * bpp, [], bytearray(width * bpp)
+    for y in range(height):
+        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
+        for i in range(stride):
+            a = line[i - bpp] if i >= bpp else 0
+            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
+            if f == 1:
+                line[i] = (line[i] + a) & 255
+            elif f == 2:
+                line[i] = (line[i] + b) & 255
+            elif f == 3:
+                line[i] = (line[i] + (a + b) // 2) & 255
+            elif f == 4:
+                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
+                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
+        rows.append(bytes(line))
+        prev = line
+    return width, height, bpp, rows
+
+
+def count_colour(decoded, rgb, tol=0):
+    """Pixels of png_pixels output within tol of the colour rgb in each channel."""
+    width, height, bpp, rows = decoded
+    count = 0
+    for row in rows:
+        for x in range(0, width * bpp, bpp):
+            if all(abs(row[x + c] - rgb[c]) <= tol for c in range(3)):
+                count += 1
+    return count
 
 
 def import_h5py():

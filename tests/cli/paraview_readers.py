@@ -123,9 +123,7 @@ for reader_name, make in READERS.items():
         pv.Delete(reader)
 
 # ------------------------------------------------- scripts/paraview-picture
-import struct
 import subprocess
-import zlib
 
 pictures = ctx.path("pictures")
 script = os.path.join(T.REPO, "scripts", "paraview-picture")
@@ -138,62 +136,12 @@ T.check([os.path.basename(n) for n in names] == ["paraview_rev00.000.png", "para
         f"paraview-picture wrote the first and last frames ({[os.path.basename(n) for n in names]})")
 
 
-def png_pixels(path):
-    """(width, height, rows of RGB(A) bytes) of an 8-bit RGB or RGBA PNG,
-    decoded here (zlib and the five PNG filters) so the check needs no
-    imaging library."""
-    data = open(path, "rb").read()
-    if data[:8] != T.PNG_SIGNATURE:
-        return None
-    pos, idat, width = 8, b"", 0
-    while pos < len(data):
-        length, kind = struct.unpack(">I4s", data[pos:pos + 8])
-        body = data[pos + 8:pos + 8 + length]
-        if kind == b"IHDR":
-            width, height, depth, colour = struct.unpack(">IIBB", body[:10])
-            if depth != 8 or colour not in (2, 6):
-                return None
-            bpp = 3 if colour == 2 else 4
-        elif kind == b"IDAT":
-            idat += body
-        pos += 12 + length
-    raw, stride, rows, prev = zlib.decompress(idat), width * bpp, [], bytearray(width * bpp)
-    for y in range(height):
-        f, line = raw[y * (stride + 1)], bytearray(raw[y * (stride + 1) + 1:(y + 1) * (stride + 1)])
-        for i in range(stride):
-            a = line[i - bpp] if i >= bpp else 0
-            b, c = prev[i], prev[i - bpp] if i >= bpp else 0
-            if f == 1:
-                line[i] = (line[i] + a) & 255
-            elif f == 2:
-                line[i] = (line[i] + b) & 255
-            elif f == 3:
-                line[i] = (line[i] + (a + b) // 2) & 255
-            elif f == 4:
-                pa, pb, pc = abs(b - c), abs(a - c), abs(a + b - 2 * c)
-                line[i] = (line[i] + (a if pa <= pb and pa <= pc else b if pb <= pc else c)) & 255
-        rows.append(bytes(line))
-        prev = line
-    return width, height, bpp, rows
-
-
-def coloured(decoded, rgb, tol=60):
-    """Pixels near the colour rgb (the spheres are shaded, so a wide tolerance)."""
-    width, height, bpp, rows = decoded
-    count = 0
-    for row in rows:
-        for x in range(0, width * bpp, bpp):
-            if all(abs(row[x + c] - rgb[c]) <= tol for c in range(3)):
-                count += 1
-    return count
-
-
-decoded = [png_pixels(n) for n in names]
+decoded = [T.png_pixels(n) for n in names]
 for name, d in zip(names, decoded):
     base = os.path.basename(name)
     if not T.check(d is not None and d[0] == 640 and d[1] == 480, f"{base}: an 8-bit PNG of 640 x 480"):
         continue
-    blue, orange = coloured(d, (31, 119, 180)), coloured(d, (255, 127, 14))
+    blue, orange = T.count_colour(d, (31, 119, 180), 60), T.count_colour(d, (255, 127, 14), 60)
     T.check(blue > 200 and orange > 200, f"{base}: beads of both species drawn ({blue} blue, {orange} orange pixels)")
 if len(decoded) == 2 and all(decoded):
     T.check(decoded[0][3] != decoded[1][3], "the two frames' pictures differ (the vessel and bed turned)")
