@@ -1,4 +1,5 @@
-// analysis/pattern_figure: a pattern picture that explains itself. The bare
+// analysis/pattern_figure: a pattern picture (or a geometry slice) that
+// explains itself. The bare
 // picture (beads and the wall outline, analysis/pattern_picture and
 // section_outline) is kept as a layer, and gnuplot draws it on axes in mm
 // with a title (the run and what differs from its case file), the
@@ -20,10 +21,14 @@
 
 namespace tumble::analysis {
 
+// How a legend entry is drawn: a disc (a species), a square (an area, such
+// as a grid's solid), a line (an outline or contour).
+enum class KeyMark { disc, square, line };
+
 struct FigureKey {
   std::string label;
   std::uint8_t colour[3];
-  bool line;  // a line (outline) rather than a disc (species)
+  KeyMark mark;
 };
 
 struct FigureText {
@@ -32,11 +37,20 @@ struct FigureText {
   std::vector<FigureKey> keys;           // the legend, below the picture
 };
 
+// Where the layer lies on the figure's axes: mm per pixel and the lower
+// left corner of its lower left pixel, mm.
+struct FigureFrame {
+  double mm_per_px = 1.0;
+  double u_min_mm = 0.0, v_min_mm = 0.0;
+};
+// A pattern picture's frame: centred on the plane's centre point.
+FigureFrame centred_frame(const io::RgbImage& layer, const SliceSpec& slice);
+
 // The length of the scale bar for a view `extent_mm` wide: the largest of
 // 1, 2, 5 x 10^k mm not above a fifth of it.
 double scale_bar_mm(double extent_mm);
 
-bool write_pattern_figure(const io::RgbImage& layer, const SliceSpec& slice, const FigureText& text,
+bool write_pattern_figure(const io::RgbImage& layer, const FigureFrame& frame, const FigureText& text,
                           const std::string& png_path, std::string* message);
 
 }  // namespace tumble::analysis

@@ -93,11 +93,11 @@ analysis::FigureText figure_text(analysis::SliceKind kind, const analysis::Slice
                           " mm of it");
   t.x_label = radial ? "across the axis (up x axis)" : "along the rotation axis";
   t.y_label = "vessel's up, perpendicular to the axis";
-  t.keys.push_back({"species A", {analysis::kColourA[0], analysis::kColourA[1], analysis::kColourA[2]}, false});
-  t.keys.push_back({"species B", {analysis::kColourB[0], analysis::kColourB[1], analysis::kColourB[2]}, false});
+  t.keys.push_back({"species A", {analysis::kColourA[0], analysis::kColourA[1], analysis::kColourA[2]}, analysis::KeyMark::disc});
+  t.keys.push_back({"species B", {analysis::kColourB[0], analysis::kColourB[1], analysis::kColourB[2]}, analysis::KeyMark::disc});
   for (const BodySurface& surface : labels.surfaces) {
     const std::uint8_t* c = surface.name == "baffle" ? kBaffleColour : kVesselColour;
-    t.keys.push_back({surface.name + " (section)", {c[0], c[1], c[2]}, true});
+    t.keys.push_back({surface.name + " (section)", {c[0], c[1], c[2]}, analysis::KeyMark::line});
   }
   return t;
 }
@@ -123,7 +123,7 @@ std::string write_pictures(const std::vector<std::array<double, 3>>& body, const
       analysis::draw_outline(image, segments, slice, surface.name == "baffle" ? kBaffleColour : kVesselColour, 2.5);
     }
     std::string why;
-    if (!analysis::write_pattern_figure(image, slice, figure_text(kind, slice, revolutions, labels), name, &why) &&
+    if (!analysis::write_pattern_figure(image, analysis::centred_frame(image, slice), figure_text(kind, slice, revolutions, labels), name, &why) &&
         problem.empty())
       problem = why;
   }

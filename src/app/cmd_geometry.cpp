@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <filesystem>
 
+#include "analysis/pattern_figure.hpp"
 #include "app/blender_setup.hpp"
 #include "app/commands.hpp"
 #include "app/run_directory.hpp"
@@ -17,6 +18,31 @@
 
 namespace tumble::app {
 namespace {
+
+// A slice labelled as the pattern pictures are: axes in mm, which grid and
+// which plane, a scale bar and the colours' meaning; the bare slice and the
+// gnuplot script in <dir>/layers/. Returns "" or why it has no labels.
+std::string write_labelled_slice(const geometry::SdfGrid& g, const char* grid_name, int axis, double position,
+                                 int pixels_per_cell, const std::string& title, const std::string& path) {
+  static const char* names[3] = {"x", "y", "z"};
+  const geometry::SlicePicture s = geometry::render_slice(g, axis, position, pixels_per_cell, path);
+  analysis::FigureText text;
+  char where[160];
+  std::snprintf(where, sizeof where, "%s grid, section %s = %.1f mm (body frame; grid spacing %.3g mm)", grid_name,
+                names[axis], position * 1e3, g.shape.spacing * 1e3);
+  text.title_lines = {title, where};
+  text.x_label = names[s.u_axis];
+  text.y_label = names[s.v_axis];
+  text.keys = {{"solid (phi < 0)", {geometry::kSliceSolid[0], geometry::kSliceSolid[1], geometry::kSliceSolid[2]},
+                analysis::KeyMark::square},
+               {"zero contour (phi = 0)",
+                {geometry::kSliceContour[0], geometry::kSliceContour[1], geometry::kSliceContour[2]},
+                analysis::KeyMark::line}};
+  const analysis::FigureFrame frame{s.step * 1e3, s.u_min * 1e3, s.v_min * 1e3};
+  std::string why;
+  return analysis::write_pattern_figure(s.image, frame, text, path, &why) ? "" : why;
+}
+
 struct GeometryOptions {
   std::string case_path;
   std::vector<std::string> overrides;
@@ -43,18 +69,23 @@ int run_geometry() {
   std::printf("inner volume: %.4f L from the grid, %.4f L closed form (%+.3f %%)\n", (vessel - baffle) * 1e3,
               g.closed_form_volume * 1e3, 100.0 * ((vessel - baffle) / g.closed_form_volume - 1.0));
   geometry::write_zero_surface_vtk(g.vessel, dir + "/vessel_surface.vtk");
-  const int axes[3] = {0, 1, 2};
+  std::string title = "tumble geometry: " + c.path;
+  for (const std::string& o : geometry_options.overrides) title += (title.find(" with ") == std::string::npos ? " with " : ", ") + o;
+  std::string unlabelled;
+  const auto slice = [&](const geometry::SdfGrid& grid, const char* grid_name, int axis, double pos,
+                         const std::string& file, int pixels_per_cell) {
+    const std::string why = write_labelled_slice(grid, grid_name, axis, pos, pixels_per_cell, title, dir + "/" + file);
+    if (!why.empty() && unlabelled.empty()) unlabelled = why;
+  };
   const char* names[3] = {"x", "y", "z"};
   const double centre_z = c.blender->axis_height ? *c.blender->axis_height : 0.5 * c.blender->tote.bin_height;
-  for (int a : axes) {
-    const double pos = a == 2 ? centre_z : 0.0;
-    geometry::write_slice_png(g.vessel, a, pos, dir + "/vessel_slice_" + names[a] + ".png", 2);
-  }
+  for (int a = 0; a < 3; ++a) slice(g.vessel, "vessel", a, a == 2 ? centre_z : 0.0, std::string("vessel_slice_") + names[a] + ".png", 2);
   if (g.has_baffle) {
     std::printf("baffle: %.2f cm3 of material from the grid\n", baffle * 1e6);
     geometry::write_zero_surface_vtk(g.baffle, dir + "/baffle_surface.vtk");
-    geometry::write_slice_png(g.baffle, 0, 0.0, dir + "/baffle_slice_x.png", 4);
+    slice(g.baffle, "baffle", 0, 0.0, "baffle_slice_x.png", 4);
   }
+  if (!unlabelled.empty()) std::printf("note: slices drawn without their labels (%s)\n", unlabelled.c_str());
   std::printf("surfaces and slices written to %s/\n", dir.c_str());
   return 0;
 }

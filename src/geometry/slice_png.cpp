@@ -1,5 +1,6 @@
 // PNG slices of an SdfGrid (see surface_export.hpp), written through the
 // one PNG writer of tumble, io/png_file.
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -9,8 +10,7 @@
 
 namespace tumble::geometry {
 
-void write_slice_png(const SdfGrid& g, int axis, double position, const std::string& path,
-                     int pixels_per_cell) {
+SlicePicture render_slice(const SdfGrid& g, int axis, double position, int pixels_per_cell, const std::string& path) {
   if (axis < 0 || axis > 2) throw InputError("geometry: slice axis must be 0, 1 or 2 (x, y, z) for " + path);
   if (pixels_per_cell < 1 || pixels_per_cell > 64)
     throw InputError("geometry: pixels_per_cell must be 1..64 for " + path);
@@ -33,7 +33,13 @@ void write_slice_png(const SdfGrid& g, int axis, double position, const std::str
       p[v] = s.origin[v] + (height - r - 0.5) * step;  // row 0 is the top
       phi[static_cast<std::size_t>(r) * width + c] = sample(g, p).phi;
     }
-  io::RgbImage image;
+  SlicePicture out;
+  out.u_axis = u;
+  out.v_axis = v;
+  out.u_min = s.origin[u];
+  out.v_min = s.origin[v];
+  out.step = step;
+  io::RgbImage& image = out.image;
   image.width = width;
   image.height = height;
   image.rgb.resize(3 * phi.size());
@@ -44,13 +50,15 @@ void write_slice_png(const SdfGrid& g, int axis, double position, const std::str
       // The contour: a pixel whose right or lower neighbour is on the other side.
       const bool edge = (c + 1 < width && (phi[at + 1] > 0.0) != free) ||
                         (r + 1 < height && (phi[at + width] > 0.0) != free);
-      const std::uint8_t red = edge ? 220 : free ? 255 : 64;
-      const std::uint8_t green_blue = edge ? 30 : free ? 255 : 64;
-      image.rgb[3 * at + 0] = red;
-      image.rgb[3 * at + 1] = green_blue;
-      image.rgb[3 * at + 2] = green_blue;
+      const std::uint8_t* colour = edge ? kSliceContour : free ? kSliceFree : kSliceSolid;
+      std::copy(colour, colour + 3, image.rgb.begin() + 3 * at);
     }
-  io::write_png(path, image);
+  return out;
+}
+
+void write_slice_png(const SdfGrid& g, int axis, double position, const std::string& path,
+                     int pixels_per_cell) {
+  io::write_png(path, render_slice(g, axis, position, pixels_per_cell, path).image);
 }
 
 }  // namespace tumble::geometry

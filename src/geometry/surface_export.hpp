@@ -2,10 +2,12 @@
 // the phi = 0 surface for ParaView and PNG slices.
 #pragma once
 #include <array>
+#include <cstdint>
 #include <string>
 #include <vector>
 
 #include "geometry/sdf_grid.hpp"
+#include "io/png_file.hpp"
 
 namespace tumble::geometry {
 
@@ -34,5 +36,21 @@ void write_zero_surface_vtk(const SdfGrid& g, const std::string& path);
 // Throws InputError for a bad axis, pixel count or a plane outside the grid.
 void write_slice_png(const SdfGrid& g, int axis, double position, const std::string& path,
                      int pixels_per_cell);
+
+// The same picture, not written, with where it lies: the in-plane axes
+// (u to the right, v up: 0, 1, 2 for x, y, z), the lower left corner of
+// its lower left pixel (m) and the pixel size (m). `what` names the slice in
+// errors.
+struct SlicePicture {
+  io::RgbImage image;
+  int u_axis = 0, v_axis = 0;
+  double u_min = 0, v_min = 0, step = 0;
+};
+SlicePicture render_slice(const SdfGrid& g, int axis, double position, int pixels_per_cell, const std::string& what);
+
+// The slice's colours, for a legend: solid, free space, zero contour.
+constexpr std::uint8_t kSliceSolid[3] = {64, 64, 64};
+constexpr std::uint8_t kSliceFree[3] = {255, 255, 255};
+constexpr std::uint8_t kSliceContour[3] = {220, 30, 30};
 
 }  // namespace tumble::geometry

@@ -130,10 +130,10 @@ TEST_CASE("a pattern figure is drawn by gnuplot with its layer and script kept",
   text.title_lines = {"tumble: a_case.toml with fill.seed=2", "radial pattern at revolution 0.500"};
   text.x_label = "across the axis";
   text.y_label = "up";
-  text.keys = {{"species A", {31, 119, 180}, false}, {"vessel (section)", {110, 110, 110}, true}};
+  text.keys = {{"species A", {31, 119, 180}, KeyMark::disc}, {"vessel (section)", {110, 110, 110}, KeyMark::line}};
   std::string message;
   const std::string png = dir + "/radial_rev00.500.png";
-  REQUIRE(write_pattern_figure(layer, s, text, png, &message));
+  REQUIRE(write_pattern_figure(layer, centred_frame(layer, s), text, png, &message));
   const RgbImage figure = read_png(png);
   CHECK(figure.width >= 640);  // the picture with room for the labels, not the bare layer
   CHECK(read_png(dir + "/layers/radial_rev00.500.png").rgb == layer.rgb);

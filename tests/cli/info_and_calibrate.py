@@ -30,6 +30,7 @@ Proves that
   closed form; an unknown --law is refused.
 """
 import os
+import shutil
 import math
 import re
 
@@ -81,6 +82,20 @@ rc, out, err = ctx.run(["geometry", T.TINY_BLENDER, "--out", geo, *ctx.blender_a
 T.check(rc == 0 and "vessel grid: " in out and ".h5" in out, f"geometry: exit {rc}, names the grid cache file")
 written = T.tree_hashes(geo)
 T.check(len(written) > 0, f"geometry wrote {len(written)} files")
+slices = ["vessel_slice_x.png", "vessel_slice_y.png", "vessel_slice_z.png", "baffle_slice_x.png"]
+for name in slices:
+    T.check(T.is_png(os.path.join(geo, name)) and T.is_png(os.path.join(geo, "layers", name)),
+            f"geometry: {name} and its bare layer are PNGs")
+    with open(os.path.join(geo, "layers", name[:-4] + ".gp")) as f:
+        script = f.read()
+    grid, axis = name.split("_slice_")[0], name[-5]
+    for want in (f"tumble geometry: {T.TINY_BLENDER}", f"{grid} grid, section {axis} = ", " mm' at ",
+                 "title 'solid (phi < 0)'", "title 'zero contour (phi = 0)'", "set size ratio -1"):
+        T.check(want in script, f"geometry: layers/{name[:-4]}.gp says {want!r}")
+    if shutil.which("gnuplot"):
+        bare, drawn = T.png_pixels(os.path.join(geo, "layers", name)), T.png_pixels(os.path.join(geo, name))
+        T.check(bare is not None and drawn is not None and drawn[0] > bare[0],
+                f"geometry: {name} is the labelled figure, larger than its layer")
 rc, out, err = ctx.run(["geometry", T.TINY_BLENDER, "--out", geo, *ctx.blender_args()])
 T.check(rc == 2 and "--overwrite" in err, f"geometry into a filled folder: exit {rc} (2), names --overwrite")
 T.check(T.tree_hashes(geo) == written, "geometry refused: the folder's files kept")
