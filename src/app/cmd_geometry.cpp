@@ -8,12 +8,15 @@
 #include <filesystem>
 
 #include "analysis/pattern_figure.hpp"
+#include "app/blender_pictures.hpp"
 #include "app/blender_setup.hpp"
 #include "app/commands.hpp"
 #include "app/run_directory.hpp"
 #include "config/case_file.hpp"
 #include "core/error.hpp"
 #include "geometry/sdf_grid.hpp"
+#include "geometry/exact_surfaces.hpp"
+#include "geometry/stl_export.hpp"
 #include "geometry/surface_export.hpp"
 
 namespace tumble::app {
@@ -86,6 +89,17 @@ int run_geometry() {
     slice(g.baffle, "baffle", 0, 0.0, "baffle_slice_x.png", 4);
   }
   if (!unlabelled.empty()) std::printf("note: slices drawn without their labels (%s)\n", unlabelled.c_str());
+  // The exact surfaces (what the snapshots show turning), as binary STL.
+  for (const BodySurface& s : body_surfaces(*c.blender)) {
+    const std::string file = dir + "/" + s.name + ".stl";
+    const auto bytes = geometry::write_binary_stl(s.mesh, s.name + " of " + c.path + " (body frame, m)", file);
+    std::printf("%s surface: %zu triangles, %.1f kB binary STL (%s)", s.name.c_str(), s.mesh.triangles.size(),
+                bytes / 1000.0, file.c_str());
+    // The vessel's mesh is one closed surface; the baffle's pieces overlap
+    // where the blades enter the shaft, so their sum is not its volume.
+    if (s.name == "vessel") std::printf(", enclosing %.4f L", std::fabs(geometry::enclosed_volume(s.mesh)) * 1e3);
+    std::printf("\n");
+  }
   std::printf("surfaces and slices written to %s/\n", dir.c_str());
   return 0;
 }

@@ -15,6 +15,7 @@ set(geometry_sources
   grid_cache.cpp
   zero_surface.cpp
   exact_surfaces.cpp
+  stl_export.cpp
   slice_png.cpp)
 target_sources(tumble_host PRIVATE ${geometry_sources})
 tumble_host_only(${geometry_sources})

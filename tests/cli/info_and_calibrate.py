@@ -96,6 +96,37 @@ for name in slices:
         bare, drawn = T.png_pixels(os.path.join(geo, "layers", name)), T.png_pixels(os.path.join(geo, name))
         T.check(bare is not None and drawn is not None and drawn[0] > bare[0],
                 f"geometry: {name} is the labelled figure, larger than its layer")
+# The exact surfaces as binary STL, read back here: the header (not
+# "solid"), the count and size, unit normals along the corners' right-hand
+# rule, and the vessel's enclosed volume (divergence theorem) equal to the
+# default tote's closed form (bin plus frustum hopper) to float32 precision.
+import struct
+for name, want_triangles in (("vessel", 20), ("baffle", 248)):
+    path = os.path.join(geo, f"{name}.stl")
+    data = open(path, "rb").read() if os.path.isfile(path) else b""
+    if not T.check(len(data) >= 84, f"geometry: {name}.stl written"):
+        continue
+    count = struct.unpack("<I", data[80:84])[0]
+    T.check(not data.startswith(b"solid") and count == want_triangles and len(data) == 84 + 50 * count,
+            f"geometry: {name}.stl is binary STL with {count} triangles (expected {want_triangles}), {len(data)} bytes")
+    T.check(f"{name} surface: {want_triangles} triangles" in out, f"geometry prints the {name} surface's size")
+    volume, normals_ok = 0.0, True
+    for t in range(count):
+        v = struct.unpack("<12f", data[84 + 50 * t:84 + 50 * t + 48])
+        n, a, b, c = v[0:3], v[3:6], v[6:9], v[9:12]
+        cross = [(b[1] - a[1]) * (c[2] - a[2]) - (b[2] - a[2]) * (c[1] - a[1]),
+                 (b[2] - a[2]) * (c[0] - a[0]) - (b[0] - a[0]) * (c[2] - a[2]),
+                 (b[0] - a[0]) * (c[1] - a[1]) - (b[1] - a[1]) * (c[0] - a[0])]
+        norm = math.sqrt(sum(x * x for x in cross))
+        normals_ok &= norm > 0 and all(abs(n[k] - cross[k] / norm) < 1e-5 for k in range(3))
+        volume += (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0]) +
+                   a[2] * (b[0] * c[1] - b[1] * c[0])) / 6.0
+    T.check(normals_ok, f"geometry: {name}.stl normals are the corners' unit normals")
+    if name == "vessel":
+        w, h, hh, o = T.TOTE_BIN_WIDTH, T.TOTE_BIN_HEIGHT, T.TOTE_HOPPER_HEIGHT, 0.075
+        closed = w * w * h + hh / 3 * (w * w + o * o + w * o)
+        T.check(abs(abs(volume) / closed - 1) < 1e-6,
+                f"geometry: vessel.stl encloses {abs(volume) * 1e3:.6f} L, the closed form {closed * 1e3:.6f} L")
 rc, out, err = ctx.run(["geometry", T.TINY_BLENDER, "--out", geo, *ctx.blender_args()])
 T.check(rc == 2 and "--overwrite" in err, f"geometry into a filled folder: exit {rc} (2), names --overwrite")
 T.check(T.tree_hashes(geo) == written, "geometry refused: the folder's files kept")
