@@ -186,6 +186,13 @@ void BlenderRun::continue_from_checkpoint() {
   if (!o_.resume && phase_ != Phase::settled)
     throw InputError("--from-settled: " + from + " holds a '" + saved.phase +
                      "' state, not a settled bed; give the settled.h5 of a run that finished settling");
+  // The analysis knows two species (0 = A, 1 = B); the engine any >= 0.
+  const auto species = cp.arrays.int32s.find("species");
+  if (species != cp.arrays.int32s.end())
+    for (const std::int32_t sp : species->second.values)
+      if (sp != 0 && sp != 1)
+        throw InputError("checkpoint " + from + ": species " + std::to_string(sp) +
+                         " (a blender run has species 0 and 1 only; the file was changed or damaged)");
   engine_.restore(cp);
   progress_.rotation_start = saved.rotation_start;
   last_checkpoint_ = from;

@@ -3,6 +3,8 @@
 // under its name, so a new engine array needs no change here.
 #include "app/checkpoint_file.hpp"
 
+#include <cmath>
+
 #include "core/error.hpp"
 #include "io/array_bundle.hpp"
 #include "io/hdf5_file.hpp"
@@ -63,6 +65,15 @@ SimulationCheckpoint read_checkpoint(const std::string& path, RunProgress& progr
   c.list_builds = b.int64_attribute("list_builds");
   progress.phase = b.string_attribute("phase");
   progress.rotation_start = b.double_attribute("rotation_start");
+  // A time that is not a time would make the run loop forever or never.
+  const auto bad = [&](const std::string& what) {
+    return InputError("checkpoint " + path + ": " + what + " (the file was changed or damaged)");
+  };
+  if (!std::isfinite(c.time) || c.time < 0) throw bad("attribute 'time' = " + std::to_string(c.time) + " is not a time");
+  if (c.step < 0) throw bad("attribute 'step' = " + std::to_string(c.step) + " is negative");
+  if (c.list_builds < 0) throw bad("attribute 'list_builds' = " + std::to_string(c.list_builds) + " is negative");
+  if (!std::isfinite(progress.rotation_start) || progress.rotation_start < 0)
+    throw bad("attribute 'rotation_start' = " + std::to_string(progress.rotation_start) + " is not a time");
   progress.case_text = b.string_attribute("case");
   progress.backend = b.string_attribute("backend");
   const auto mixing = b.string_attributes.find("mixing_csv");
@@ -75,11 +86,18 @@ SimulationCheckpoint read_checkpoint(const std::string& path, RunProgress& progr
 }
 
 double checkpoint_time(const std::string& path) {
+  double t = 0;
   try {
-    return io::hdf5::File::open_read(path, "checkpoint " + path).read_double_attribute("time");
+    t = io::hdf5::File::open_read(path, "checkpoint " + path).read_double_attribute("time");
   } catch (const std::exception& e) {
     throw damaged(path, e);
   }
+  // Which of two checkpoints is the later is decided on this time: one that
+  // is not a time must not make a file look older or newer than it is.
+  if (!std::isfinite(t) || t < 0)
+    throw InputError("checkpoint " + path + ": attribute 'time' = " + std::to_string(t) +
+                     " is not a time (the file was changed or damaged)");
+  return t;
 }
 
 }  // namespace tumble::app

@@ -391,6 +391,23 @@ void Simulation<Space>::restore(const SimulationCheckpoint& c) {
     for (const std::int32_t m : c.arrays.int32("material", rows, 1).values)
       if (m < 0 || m >= materials) throw std::runtime_error("material " + std::to_string(m) + " is not one of the case's");
     c.arrays.real("wall_history", rows * walls_.count, 3);  // checked before anything is written
+    // Every real value finite (a NaN position, history or build position
+    // would run on silently wrong, or hang a cell search), and the
+    // particles' sizes and inverse masses and inertias positive.
+    for (const auto& [name, table] : c.arrays.reals)
+      for (std::size_t k = 0; k < table.values.size(); ++k)
+        if (!std::isfinite(table.values[k]))
+          throw std::runtime_error(name + "[" + std::to_string(k) + "] = " + std::to_string(table.values[k]) +
+                                   " is not finite");
+    for (const char* name : {"radius", "inv_mass", "inv_inertia"}) {
+      const auto& values = c.arrays.real(name, rows, 1).values;
+      for (std::size_t i = 0; i < rows; ++i)
+        if (!(values[i] > 0.0))
+          throw std::runtime_error(std::string(name) + "[" + std::to_string(i) + "] = " + std::to_string(values[i]) +
+                                   " (must be positive)");
+    }
+    for (const std::int32_t sp : c.arrays.int32("species", rows, 1).values)
+      if (sp < 0) throw std::runtime_error("species " + std::to_string(sp) + " is negative");
     upload_fields(p_, c.arrays);
     list_.restore(c.arrays, n, c.list_builds);
     wall_contacts_.restore(c.arrays, n, walls_.count);

@@ -36,6 +36,7 @@ set(cli_tests
   resume_refuses_changed_case resume_changed_case.py 600
   interrupt_resume   interrupt_resume.py    600
   paraview_readers   paraview_readers.py    600
+  checkpoint_fuzz    checkpoint_fuzz.py     1800
   study_tiny         study_tiny.py          1800)
 
 list(LENGTH cli_tests cli_count)
