@@ -83,6 +83,12 @@ std::string gnuplot_quote(const std::string& text) {
   return out + "'";
 }
 
+std::string gnuplot_number(double v) {
+  char buf[40];
+  std::snprintf(buf, sizeof buf, "%.10g", v);
+  return buf;
+}
+
 std::string gnuplot_png_preamble(const std::string& png_path, int width_px, int height_px) {
   const std::string size = std::to_string(width_px) + "," + std::to_string(height_px);
   return "if (!exists(\"outfile\")) outfile = " + gnuplot_quote(png_path) + "\n" +

@@ -16,6 +16,9 @@ std::string gnuplot_binary();
 // reason (gnuplot's own messages included) in *message; never throws.
 bool render_with_gnuplot(const std::string& script_path, const std::string& png_path, std::string* message);
 
+// `v` as the plots write numbers into their data and scripts (%.10g).
+std::string gnuplot_number(double v);
+
 // `text` as a gnuplot single-quoted string literal.
 std::string gnuplot_quote(const std::string& text);
 

@@ -12,11 +12,7 @@
 namespace tumble::analysis {
 namespace {
 
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string number(double v) { return detail::gnuplot_number(v); }
 
 std::string hex_colour(const std::uint8_t c[3]) {
   char buf[16];

@@ -29,11 +29,7 @@ std::string base_of(const std::string& png_path) {
   return png_path;
 }
 
-std::string number(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
-  return buf;
-}
+std::string number(double v) { return detail::gnuplot_number(v); }
 
 // A value gnuplot skips ("set datafile missing") when not usable.
 std::string cell(bool usable, double v) { return usable && std::isfinite(v) ? number(v) : "?"; }
