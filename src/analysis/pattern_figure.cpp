@@ -1,6 +1,7 @@
 // analysis/pattern_figure: the annotated pattern picture (see the header).
 #include "analysis/pattern_figure.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>

@@ -1,10 +1,10 @@
 // analysis/pattern_figure: a pattern picture (or a geometry slice) that
-// explains itself. The bare
-// picture (beads and the wall outline, analysis/pattern_picture and
-// section_outline) is kept as a layer, and gnuplot draws it on axes in mm
-// with a title (the run and what differs from its case file), the
-// revolution and time, which plane is shown and where it lies, a scale bar,
-// and a legend of the species colours and the outlines.
+// explains itself. The bare picture (beads and the wall outline,
+// analysis/pattern_picture and section_outline) is kept as a layer, and
+// gnuplot draws it on axes in mm with a title (the run and what differs
+// from its case file), the revolution and time, which plane is shown and
+// where it lies, a scale bar, and a legend of the species colours and the
+// outlines.
 //
 // Files, for <dir>/<stem>.png: the layer <dir>/layers/<stem>.png and the
 // script <dir>/layers/<stem>.gp (it names the layer by file name and writes
