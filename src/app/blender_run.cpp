@@ -164,6 +164,7 @@ class BlenderRun {
   void write_summary(const analysis::IndexRates& rates) const;
   int finish();
   std::string plot_title() const;
+  std::string surface_sizes() const;
 };
 
 // The file --resume continues from: the run's checkpoint, or its settled
@@ -416,6 +417,18 @@ void BlenderRun::write_summary(const analysis::IndexRates& rates) const {
   io::write_file_atomically(paths_.summary(), j.dump(2) + "\n");
 }
 
+// "; vessel.xdmf 20 triangles (1.0 kB a frame), ...": the turning
+// surfaces beside the particles, and what they add to each frame.
+std::string BlenderRun::surface_sizes() const {
+  std::string out;
+  for (const BodySurface& s : surfaces_) {
+    const double bytes = 24.0 * s.mesh.vertices.size() + 12.0 * s.mesh.triangles.size();
+    out += (out.empty() ? "; " : ", ") + s.name + ".xdmf " + std::to_string(s.mesh.triangles.size()) +
+           " triangles (" + format_number("%.1f", bytes / 1000.0) + " kB a frame)";
+  }
+  return out;
+}
+
 // The title of the run's plots: the case file and the values this run has
 // in place of the file's (its --set values, a sweep point's varied keys),
 // from the resolved case, so a resumed run is titled as it started.
@@ -457,7 +470,7 @@ int BlenderRun::finish() {
             << paths_.rates() << "\n"
             << "  curves:      " << (plotted ? paths_.curves() : "(not plotted: " + message + ")") << "\n"
             << "  pictures:    " << paths_.pictures() << "/\n  snapshots:   " << snapshots_->xdmf_path()
-            << " (open in ParaView)\n  checkpoint:  " << paths_.checkpoint() << "\n  summary:     " << paths_.summary()
+            << " (open in ParaView)" << surface_sizes() << "\n  checkpoint:  " << paths_.checkpoint() << "\n  summary:     " << paths_.summary()
             << "\n";
   return 0;
 }

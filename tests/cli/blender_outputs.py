@@ -69,6 +69,11 @@ axis, centre, origin = T.analysis_geometry(case)
 run = ctx.path("run")
 stdout, stderr = ctx.run_blender(run)
 
+# The turning surfaces' sizes are printed with the snapshots' line: the
+# exact meshes, 20 and 248 triangles (docs/output-files.md).
+T.check("vessel.xdmf 20 triangles" in stdout and "baffle.xdmf 248 triangles" in stdout,
+        "the run prints the turning surfaces' sizes")
+
 # ---------------------------------------------------------------- files
 for name in ("case.toml", "mixing.csv", "rates.csv", "settled.h5", "checkpoint.h5", "DONE",
              "snapshots/particles.xdmf"):
