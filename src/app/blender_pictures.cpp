@@ -109,6 +109,10 @@ std::string write_pictures(const std::vector<std::array<double, 3>>& body, const
                            const PictureLabels& labels, const std::string& dir) {
   const Vec3 a = rotation.axis, c = rotation.centre;
   const std::array<double, 3> axis{a.x, a.y, a.z}, centre{c.x, c.y, c.z};
+  // The surfaces' vertices as the analysis takes them, once for both pictures.
+  std::vector<std::vector<analysis::Vec3>> vertices(labels.surfaces.size());
+  for (std::size_t k = 0; k < labels.surfaces.size(); ++k)
+    for (const auto& v : labels.surfaces[k].mesh.vertices) vertices[k].push_back({v.x(), v.y(), v.z()});
   std::string problem;
   for (auto kind : {analysis::SliceKind::radial, analysis::SliceKind::axial}) {
     char name[160];
@@ -116,10 +120,9 @@ std::string write_pictures(const std::vector<std::array<double, 3>>& body, const
                   kind == analysis::SliceKind::radial ? "radial" : "axial", revolutions);
     const analysis::SliceSpec slice = slice_spec(kind, b);
     io::RgbImage image = analysis::render_cross_section(body, h.species, h.radius, axis, centre, slice);
-    for (const BodySurface& surface : labels.surfaces) {
-      std::vector<analysis::Vec3> vertices;
-      for (const auto& v : surface.mesh.vertices) vertices.push_back({v.x(), v.y(), v.z()});
-      const auto segments = analysis::section_outline(vertices, surface.mesh.triangles, axis, centre, slice);
+    for (std::size_t k = 0; k < labels.surfaces.size(); ++k) {
+      const BodySurface& surface = labels.surfaces[k];
+      const auto segments = analysis::section_outline(vertices[k], surface.mesh.triangles, axis, centre, slice);
       analysis::draw_outline(image, segments, slice, surface.name == "baffle" ? kBaffleColour : kVesselColour, 2.5);
     }
     std::string why;

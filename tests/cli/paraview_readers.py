@@ -69,22 +69,30 @@ def dataset_at(reader, time):
     return data
 
 
+def open_series(make, reader_name, file_name):
+    """Opens snapshots/<file_name> with a reader, checks its time steps are
+    the frames' times, and yields (frame index, stored frame, where, the
+    reader's data set at that frame's time) for every frame it delivers."""
+    # An absolute path: the Xdmf3 readers join a bare file name to its HDF5
+    # names without a separator ("particles.xdmfparticles_000000.h5").
+    reader = make(os.path.join(snapshots, file_name))
+    steps = list(reader.TimestepValues)
+    T.check(len(steps) == len(times) and all(abs(a - b) <= 1e-12 for a, b in zip(steps, times)),
+            f"{reader_name}: {file_name} time steps are the frames' times ({len(steps)} of {len(times)})")
+    for k, s in enumerate(stored):
+        where = f"{reader_name}: {file_name} frame {k}"
+        data = dataset_at(reader, s["time"])
+        if T.check(data is not None, f"{where}: the reader delivers a data set"):
+            yield k, s, where, data
+    pv.Delete(reader)
+
+
 def close(a, b, tol):
     return a.shape == b.shape and bool(np.all(np.abs(a.astype(float) - b.astype(float)) <= tol))
 
 
 for reader_name, make in READERS.items():
-    # An absolute path: the Xdmf3 readers join a bare file name to its HDF5
-    # names without a separator ("particles.xdmfparticles_000000.h5").
-    reader = make(os.path.join(snapshots, "particles.xdmf"))
-    steps = list(reader.TimestepValues)
-    T.check(len(steps) == len(times) and all(abs(a - b) <= 1e-12 for a, b in zip(steps, times)),
-            f"{reader_name}: particles.xdmf time steps are the frames' times ({len(steps)} of {len(times)})")
-    for k, s in enumerate(stored):
-        where = f"{reader_name}: particles frame {k}"
-        data = dataset_at(reader, s["time"])
-        if not T.check(data is not None, f"{where}: the reader delivers a data set"):
-            continue
+    for k, s, where, data in open_series(make, reader_name, "particles.xdmf"):
         n = s["n"]
         T.check(data.GetNumberOfPoints() == n, f"{where}: {data.GetNumberOfPoints()} points (expected {n})")
         T.check(data.GetNumberOfCells() == n, f"{where}: {data.GetNumberOfCells()} cells (expected {n}: one vertex each)")
@@ -100,18 +108,9 @@ for reader_name, make in READERS.items():
             want = s[name]
             T.check(values.shape == want.shape, f"{where}: '{name}' shape {values.shape} (expected {want.shape})")
             T.check(close(values, want, 0.0), f"{where}: '{name}' values are the stored ones")
-    pv.Delete(reader)
 
     for surface in ("vessel", "baffle"):
-        reader = make(os.path.join(snapshots, f"{surface}.xdmf"))
-        steps = list(reader.TimestepValues)
-        T.check(len(steps) == len(times) and all(abs(a - b) <= 1e-12 for a, b in zip(steps, times)),
-                f"{reader_name}: {surface}.xdmf time steps are the frames' times")
-        for k, s in enumerate(stored):
-            where = f"{reader_name}: {surface} frame {k}"
-            data = dataset_at(reader, s["time"])
-            if not T.check(data is not None, f"{where}: the reader delivers a data set"):
-                continue
+        for k, s, where, data in open_series(make, reader_name, f"{surface}.xdmf"):
             pts, tri = s[f"surface_{surface}_points"], s[f"surface_{surface}_triangles"]
             T.check(data.GetNumberOfCells() == len(tri), f"{where}: {data.GetNumberOfCells()} triangles (expected {len(tri)})")
             T.check(data.GetNumberOfPoints() == len(pts) and
@@ -120,7 +119,6 @@ for reader_name, make in READERS.items():
         # The surface must turn: the first and last frames' points differ.
         T.check(not np.array_equal(stored[0][f"surface_{surface}_points"], stored[-1][f"surface_{surface}_points"]),
                 f"{surface}: the surface points turn between the first and last frame")
-        pv.Delete(reader)
 
 # ------------------------------------------------- scripts/paraview-picture
 import subprocess
