@@ -104,7 +104,10 @@ for p in want_pictures:
     T.check(T.is_png(figure) and T.is_png(layer), f"pictures/{p} and its layer are PNGs")
     bare = T.png_pixels(layer)
     if bare:
-        # The wall outline where the plane cuts the vessel and the baffle.
+        # The wall outline where the plane cuts the vessel and the baffle: the
+        # vessel's section is about 0.9 m round at 0.9 mm a pixel and 2.5 px
+        # wide (2500 px), the baffle's about 0.5 m (1300 px); the bounds
+        # are a fifth of that, so beads drawn over the walls cannot fail it.
         T.check(T.count_colour(bare, VESSEL_GREY) > 500 and T.count_colour(bare, BAFFLE_BLACK) > 100,
                 f"layers/{p}: the vessel and baffle sections are drawn ({T.count_colour(bare, VESSEL_GREY)} grey, "
                 f"{T.count_colour(bare, BAFFLE_BLACK)} black pixels)")
