@@ -8,8 +8,9 @@
 // table; --json FILE writes the same rows.
 //
 // The floor: a step must at least read and write every particle's state
-// once and read and write every list entry's history and partner once
-// (bytes_per_step below); divided by the device's copy bandwidth, measured
+// once and read and write every list entry's history and partner once, and
+// over a deterministic half list write each entry's results once and read
+// them twice (bytes_per_step below); divided by the device's copy bandwidth, measured
 // here by a device-to-device copy, that gives the fastest possible step.
 // The fraction of the floor is that time over the measured step time.
 #include <nlohmann/json.hpp>
@@ -53,7 +54,7 @@ struct Size {
 };
 
 struct Row {
-  std::string backend, device, size;
+  std::string backend, device, size, list;
   int particles = 0;
   long steps = 0;
   double seconds = 0, rate = 0, ns_per_particle_step = 0;
@@ -78,10 +79,10 @@ std::vector<Size> sizes_of(const BenchOptions& o) {
 // The minimal traffic of one step (see the file comment): the particle
 // state read and written once, the list's partners read and its history
 // read and written once.
-double bytes_per_step(const Engine& e) {
+double bytes_per_step(const Engine& e, bool gathered) {
   const double n = e.particle_count(), entries = e.neighbour_entries();
   const double state = 8.0 * (4 + 4 + 4 + 4 + 3 + 1) + 4 + 8;  // records, torque, 1/I, species, id
-  return 2.0 * n * state + entries * (4.0 + 2.0 * 24.0);
+  return 2.0 * n * state + entries * (4.0 + 2.0 * 24.0 + (gathered ? 3.0 * 64.0 + 4.0 : 0.0));
 }
 
 Row time_backend(const std::string& backend, const BlenderWorld& world, const SimulationCheckpoint& settled,
@@ -112,6 +113,7 @@ Row time_backend(const std::string& backend, const BlenderWorld& world, const Si
   row.backend = backend;
   row.device = device_description(backend);
   row.size = size;
+  row.list = e->half_list() ? "half" : "full";
   row.particles = e->particle_count();
   row.steps = o.steps;
   row.seconds = seconds;
@@ -130,21 +132,22 @@ Row time_backend(const std::string& backend, const BlenderWorld& world, const Si
   row.bytes_per_particle = double(e->device_bytes() - e->wall_grid_bytes()) / std::max(1, row.particles);
   row.grid_mib = e->wall_grid_bytes() / 1048576.0;
   row.copy_bandwidth = copy_bandwidth(backend, std::size_t(256) << 20);
-  const double floor_seconds = row.copy_bandwidth > 0 ? bytes_per_step(*e) / row.copy_bandwidth : 0.0;
+  const double floor_seconds = row.copy_bandwidth > 0 ? bytes_per_step(*e, e->half_list() && world.model.accumulation == Accumulation::deterministic) /
+                                                      row.copy_bandwidth : 0.0;
   row.floor_fraction = seconds > 0 ? floor_seconds * o.steps / seconds : 0.0;
   return row;
 }
 
 void print_table(const std::vector<Row>& rows) {
   std::printf(
-      "| backend | device | size | particles | steps | particle-steps/s | ns/particle-step | list build us/step | "
+      "| backend | device | size | list | particles | steps | particle-steps/s | ns/particle-step | list build us/step | "
       "contacts us/step (pairs, walls alone) | integration us/step | host waits us/step | builds/step | "
       "entries/particle | bytes/particle (+ grids MiB) | copy GB/s | fraction of floor |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows)
-    std::printf("| %s | %s | %s | %d | %ld | %.3g | %.3g | %.1f | %.1f (%.1f, %.1f) | %.1f | %.1f | %.3f | %.2f | %.0f (+ %.1f) | "
+    std::printf("| %s | %s | %s | %s | %d | %ld | %.3g | %.3g | %.1f | %.1f (%.1f, %.1f) | %.1f | %.1f | %.3f | %.2f | %.0f (+ %.1f) | "
                 "%.0f | %.3f |\n",
-                r.backend.c_str(), r.device.c_str(), r.size.c_str(), r.particles, r.steps, r.rate,
+                r.backend.c_str(), r.device.c_str(), r.size.c_str(), r.list.c_str(), r.particles, r.steps, r.rate,
                 r.ns_per_particle_step, r.build_us, r.contacts_us, r.pairs_us, r.walls_us, r.integration_us,
                 r.host_wait_us, r.builds_per_step, r.entries_per_particle, r.bytes_per_particle, r.grid_mib,
                 r.copy_bandwidth / 1e9, r.floor_fraction);
@@ -155,12 +158,14 @@ std::string rows_json(const std::vector<Row>& rows, const BenchOptions& o) {
   nlohmann::json out;
   out["case"] = o.case_path;
   out["settle_seconds"] = o.settle;
-  out["floor"] = "bytes per step (state read and written once, list partners read, history read and written) "
+  out["floor"] = "bytes per step (state read and written once, list partners read, history read and written, "
+                 "a deterministic half list's results written once and read twice) "
                  "over the measured device-to-device copy bandwidth";
   for (const Row& r : rows)
     out["rows"].push_back({{"backend", r.backend},
                            {"device", r.device},
                            {"size", r.size},
+                           {"list", r.list},
                            {"particles", r.particles},
                            {"steps", r.steps},
                            {"seconds", r.seconds},

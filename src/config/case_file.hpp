@@ -132,6 +132,7 @@ struct CaseConfig {
   // [neighbour]
   double skin = 0;                          // m; 0 -> 0.2 x largest diameter
   int reorder_every = 10;
+  PairList pair_list = PairList::automatic;  // [neighbour] list
 
   std::vector<MaterialConfig> materials;    // [[material]]
   // [contact] law: "zhou2002" (the study's, SPEC.md section 1) or

@@ -33,6 +33,11 @@ void read_simulation(const Section& root, CaseConfig& c) {
   if (const auto n = root.table("neighbour")) {
     c.skin = n->number("skin", c.skin, Range::at_least(0));
     c.reorder_every = static_cast<int>(n->integer("reorder_every", c.reorder_every, 0, 1000000000));
+    const std::string list = n->choice("list", "auto", {"auto", "half", "full"});
+    c.pair_list = list == "half" ? PairList::half : list == "full" ? PairList::full : PairList::automatic;
+    if (c.pair_list == PairList::full && c.accumulation == Accumulation::atomic)
+      n->fail("list", "the atomic accumulation sums each pair once over the half list; use list = \"half\" or \"auto\", "
+                      "or accumulation = \"deterministic\"");
   }
 }
 

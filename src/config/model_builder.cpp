@@ -108,6 +108,7 @@ Model common_model(const CaseConfig& c) {
   m.accumulation = c.accumulation;
   m.check_every = c.check_every;
   m.reorder_every = c.reorder_every;
+  m.pair_list = c.pair_list;
   return m;
 }
 

@@ -1,13 +1,19 @@
 // contacts/neighbour_list: the Verlet list of particle pairs closer than
-// R_i + R_j + skin, in compressed rows (one row per particle, FULL list: the
-// pair i-j appears in row i and in row j). Each entry carries the tangential
-// history of that contact, seen from the row's particle.
-//
-// Why a full list: each particle then sums only its own forces, in a fixed
-// order, with no atomics, so results are bitwise identical for any thread
-// count (the contact law is odd under swapping the pair, so both rows hold
-// exactly opposite histories). The atomic mode uses only the entries j > i
-// ("owner" entries) and scatters to both particles.
+// R_i + R_j + skin, in compressed rows (one row per particle), in one of two
+// layouts (model/accumulation.hpp, PairList):
+//  - HALF: the pair i-j appears once, in the row of the lower index, with
+//    the tangential history seen from that particle. In the deterministic
+//    mode a transposed index (partners_of: for each particle the entries
+//    whose partner it is, in ascending entry order) lets each particle
+//    gather the per-entry forces of contacts_pair_results in a fixed order:
+//    the law is evaluated once per pair, with no atomics, and the sums are
+//    still bitwise independent of the thread count.
+//  - FULL: the pair appears in row i and in row j, each entry with the
+//    history seen from its row's particle (the contact law is odd under
+//    swapping the pair, so both rows hold exactly opposite histories). Each
+//    particle evaluates and sums its own entries; twice the law
+//    evaluations, but one kernel and no per-entry storage (the layout kept
+//    for GPUs until the half list is measured there).
 //
 // History is keyed by the pair's global ids: before each rebuild the old list
 // is kept in id terms, and every new entry looks up its old row (row search,
@@ -15,11 +21,13 @@
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
 #include <type_traits>
 #include <utility>
+#include <vector>
 
 #include "model/accumulation.hpp"
 #include "contacts/cell_grid.hpp"
@@ -71,15 +79,27 @@ class NeighbourList {
  public:
   using Ints = Kokkos::View<int*, Space>;
   using Vectors = Kokkos::View<double* [3], Kokkos::LayoutRight, Space>;
+  // What one half-list entry contributes (contacts/pair_forces_half.hpp):
+  // the force on the row's particle (3), n x F_t (3; times a particle's own
+  // radius it is that particle's torque, for both), mu_r |F_n| (times the
+  // radius: the rolling resistance), and one unused slot (64-byte rows).
+  using Results = Kokkos::View<double* [8], Kokkos::LayoutRight, Space>;
 
   Ints offsets;     // n + 1
   Ints partners;    // entries (capacity may be larger)
   Vectors history;  // tangential displacement per entry, seen from the row's particle
   Vectors x_at_build;
   Kokkos::View<int, Space> stale;  // 1 once a particle moved more than skin / 2 since the build
+  // Half list, deterministic mode only: for particle j the entries e with
+  // partners(e) == j are partner_entries(partner_offsets(j) ...
+  // partner_offsets(j + 1)), ascending; results holds each entry's share.
+  Ints partner_offsets, partner_entries;
+  Results results;
   double skin = 0.0;
   int entries = 0;
   long builds = 0;
+  bool half = false;        // the layout (set once, before the first build)
+  bool transposed = false;  // keep partner_offsets / partner_entries / results (half, deterministic)
 
   // The list stays valid while every particle moved less than half the skin
   // since the build. The integrator marks `stale` (integration/velocity_verlet:
@@ -119,61 +139,57 @@ class NeighbourList {
 
   // Step 2: the new list from a cell grid binned at the current positions;
   // history transferred from the kept list.
-  void build(const ParticleState<Space>& p, const CellGrid<Space>& grid, Accumulation mode) {
+  void build(const ParticleState<Space>& p, const CellGrid<Space>& grid) {
     const int n = p.n;
     if (static_cast<int>(offsets.extent(0)) != n + 1) offsets = Ints("tumble::NeighbourList::offsets", n + 1);
     const auto off = offsets;
     const CandidateScan<Space> visit{p.pos, skin, grid.shape, grid.cell_start, grid.cell_particles, grid.cell_of};
+    const bool only_higher = half;  // half list: partners above the row only
 
     if (static_cast<int>(counts_.extent(0)) != n) counts_ = Ints("tumble::NeighbourList::counts", n);
     const Ints counts = counts_;
     Kokkos::parallel_for(
         "tumble::NeighbourList::count", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
           int count = 0;
-          visit(i, [&](int) { ++count; });
+          visit(i, [&](int j) { count += (!only_higher || j > i) ? 1 : 0; });
           counts(i) = count;
         });
-    int total = 0;
-    Kokkos::parallel_scan(
-        "tumble::NeighbourList::offsets", Kokkos::RangePolicy<Space>(0, n),
-        KOKKOS_LAMBDA(int i, int& partial, bool final) {
-          if (final) off(i) = partial;
-          partial += counts(i);
-          if (final && i == n - 1) off(n) = partial;
-        },
-        total);
-    if (n == 0) Kokkos::deep_copy(offsets, 0);
-    entries = total;
-    grow(partners, total, "tumble::NeighbourList::partners");
-    grow(history, total, "tumble::NeighbourList::history");
+    entries = prefix_sum(counts, off, n);
+    grow(partners, entries, "tumble::NeighbourList::partners");
+    grow(history, entries, "tumble::NeighbourList::history");
     const auto part = partners;
     Kokkos::parallel_for(
         "tumble::NeighbourList::fill", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
           int e = off(i);
-          visit(i, [&](int j) { part(e++) = j; });
+          visit(i, [&](int j) {
+            if (!only_higher || j > i) part(e++) = j;
+          });
         });
-    transfer_history(p, mode);
+    transfer_history(p);
+    index_partners(n);
     mark_built(p);
   }
 
   // Device memory held, the rebuild buffers included.
   std::size_t bytes() const {
     return (offsets.extent(0) + counts_.extent(0) + old_.offsets.extent(0) + old_.row_of_id.extent(0) +
-            partners.extent(0)) * sizeof(int) +
+            partners.extent(0) + partner_offsets.extent(0) + partner_entries.extent(0)) * sizeof(int) +
            (history.extent(0) + old_.history.extent(0) + x_at_build.extent(0)) * 3 * sizeof(double) +
-           old_.partner_id.extent(0) * sizeof(std::int64_t) + sizeof(int);
+           results.extent(0) * 8 * sizeof(double) + old_.partner_id.extent(0) * sizeof(std::int64_t) + sizeof(int);
   }
 
   // The list as named host arrays (checkpoints): list_offsets, list_partners,
   // list_history, x_at_build.
   void save(StateArrays& out) const;
   // Restores a saved list for n particles, checking that it is one: offsets
-  // rising from 0, partners in range and not the row itself. Throws
+  // rising from 0, partners in range and not the row itself. A list saved in
+  // the other layout is converted (a full list keeps its lower rows' entries;
+  // a half list gains the mirrored entries with negated history). Throws
   // std::runtime_error naming what is wrong (a damaged checkpoint).
   void restore(const StateArrays& in, int n, long build_count);
 
   // Public only because CUDA lambdas may not live in private members.
-  void transfer_history(const ParticleState<Space>& p, Accumulation mode) {
+  void transfer_history(const ParticleState<Space>& p) {
     const auto hist = history;
     const int n = p.n;
     if (!old_.valid) {
@@ -187,14 +203,14 @@ class NeighbourList {
     const auto opid = old_.partner_id;
     const auto ohist = old_.history;
     const auto orow = old_.row_of_id;
-    const bool full = mode == Accumulation::deterministic;
+    const bool full = !half;
     Kokkos::parallel_for(
         "tumble::NeighbourList::transfer_history", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
           const std::int64_t self = id(i);
           for (int e = off(i); e < off(i + 1); ++e) {
             const std::int64_t other = id(part(e));
-            // In the atomic mode only the old owner entry (lower old index)
-            // holds the history; seen from the other side it is negated.
+            // In a half list the pair was kept in the row of the lower old
+            // index, seen from that particle; seen from the other, negated.
             const int row_self = orow(self), row_other = orow(other);
             const bool from_self = full || row_self < row_other;
             const int row = from_self ? row_self : row_other;
@@ -217,6 +233,67 @@ class NeighbourList {
     old_.valid = false;
   }
 
+  // Public only because CUDA lambdas may not live in private members: the
+  // transposed index of a half list (deterministic mode), from the offsets
+  // and partners alone, so that a build and a restore make the same one.
+  // Filled with atomics, then each particle's entries are sorted ascending:
+  // the order the gather sums in does not depend on thread timing.
+  void index_partners(int n) {
+    if (!half || !transposed) return;
+    if (static_cast<int>(partner_offsets.extent(0)) != n + 1)
+      partner_offsets = Ints("tumble::NeighbourList::partner_offsets", n + 1);
+    grow(partner_entries, entries, "tumble::NeighbourList::partner_entries");
+    grow(results, entries, "tumble::NeighbourList::results");
+    if (static_cast<int>(counts_.extent(0)) != n) counts_ = Ints("tumble::NeighbourList::counts", n);
+    const Ints counts = counts_;
+    const auto off = offsets;
+    const auto part = partners;
+    Kokkos::deep_copy(counts, 0);
+    Kokkos::parallel_for(
+        "tumble::NeighbourList::count_partners", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
+          for (int e = off(i); e < off(i + 1); ++e) Kokkos::atomic_add(&counts(part(e)), 1);
+        });
+    const auto poff = partner_offsets;
+    prefix_sum(counts, poff, n);
+    Kokkos::deep_copy(counts, 0);
+    const auto pent = partner_entries;
+    Kokkos::parallel_for(
+        "tumble::NeighbourList::fill_partners", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
+          for (int e = off(i); e < off(i + 1); ++e) {
+            const int j = part(e);
+            pent(poff(j) + Kokkos::atomic_fetch_add(&counts(j), 1)) = e;
+          }
+        });
+    Kokkos::parallel_for(
+        "tumble::NeighbourList::sort_partners", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int j) {
+          for (int a = poff(j) + 1; a < poff(j + 1); ++a) {
+            const int value = pent(a);
+            int b = a - 1;
+            while (b >= poff(j) && pent(b) > value) {
+              pent(b + 1) = pent(b);
+              --b;
+            }
+            pent(b + 1) = value;
+          }
+        });
+  }
+
+  // Public only because CUDA lambdas may not live in private members:
+  // offsets from per-row counts (offsets(n) = the total, returned).
+  static int prefix_sum(const Ints& counts, const Ints& off, int n) {
+    int total = 0;
+    Kokkos::parallel_scan(
+        "tumble::NeighbourList::offsets", Kokkos::RangePolicy<Space>(0, n),
+        KOKKOS_LAMBDA(int i, int& partial, bool final) {
+          if (final) off(i) = partial;
+          partial += counts(i);
+          if (final && i == n - 1) off(n) = partial;
+        },
+        total);
+    if (n == 0) Kokkos::deep_copy(off, 0);
+    return total;
+  }
+
   // Public only because CUDA lambdas may not live in private members:
   // records the build positions and clears the stale flag.
   void mark_built(const ParticleState<Space>& p) {
@@ -234,7 +311,7 @@ class NeighbourList {
   }
 
  private:
-  Ints counts_;  // per-particle counts, kept between builds
+  Ints counts_;  // per-row counts, kept between builds
   struct Kept {
     bool valid = false;
     Ints offsets;
@@ -265,21 +342,81 @@ void NeighbourList<Space>::save(StateArrays& out) const {
   copy(x_at_build, n, 3, out.reals["x_at_build"]);
 }
 
+namespace detail {
+
+// A saved list (offsets, partners, history of rows 0..n-1) in the other
+// layout, converted. To half: each row keeps its entries with a higher
+// partner, in their order (a full list holds every pair in both rows, the
+// lower row's entry seen from the lower particle). To full: every row gets
+// its own entries and the mirrors of the entries whose partner it is, with
+// negated history, by ascending partner.
+struct SavedList {
+  std::vector<int> offsets, partners;
+  std::vector<double> history;
+};
+
+inline SavedList convert_saved_list(const SavedList& in, int n, bool to_half) {
+  SavedList out;
+  out.offsets.assign(std::size_t(n) + 1, 0);
+  if (to_half) {
+    for (int i = 0; i < n; ++i) {
+      for (int e = in.offsets[i]; e < in.offsets[i + 1]; ++e) {
+        if (in.partners[e] <= i) continue;
+        out.partners.push_back(in.partners[e]);
+        out.history.insert(out.history.end(), in.history.begin() + 3 * e, in.history.begin() + 3 * e + 3);
+      }
+      out.offsets[i + 1] = static_cast<int>(out.partners.size());
+    }
+    return out;
+  }
+  std::vector<std::vector<std::pair<int, std::array<double, 3>>>> rows(n);
+  for (int i = 0; i < n; ++i)
+    for (int e = in.offsets[i]; e < in.offsets[i + 1]; ++e) {
+      const int j = in.partners[e];
+      const std::array<double, 3> h{in.history[3 * e], in.history[3 * e + 1], in.history[3 * e + 2]};
+      rows[i].push_back({j, h});
+      rows[j].push_back({i, {-h[0], -h[1], -h[2]}});
+    }
+  for (int i = 0; i < n; ++i) {
+    std::sort(rows[i].begin(), rows[i].end(), [](const auto& a, const auto& b) { return a.first < b.first; });
+    for (const auto& [j, h] : rows[i]) {
+      out.partners.push_back(j);
+      out.history.insert(out.history.end(), h.begin(), h.end());
+    }
+    out.offsets[i + 1] = static_cast<int>(out.partners.size());
+  }
+  return out;
+}
+
+}  // namespace detail
+
 template <class Space>
 void NeighbourList<Space>::restore(const StateArrays& in, int n, long build_count) {
-  const auto& off = in.int32("list_offsets", static_cast<std::size_t>(n) + 1, 1).values;
-  const auto& part = in.int32("list_partners", StateArrays::any_rows, 1).values;
-  const int count = static_cast<int>(part.size());
+  detail::SavedList saved;
+  saved.offsets = in.int32("list_offsets", static_cast<std::size_t>(n) + 1, 1).values;
+  saved.partners = in.int32("list_partners", StateArrays::any_rows, 1).values;
+  const int count = static_cast<int>(saved.partners.size());
+  const auto& off = saved.offsets;
+  const auto& part = saved.partners;
   if (off[0] != 0 || off[n] != count)
     throw std::runtime_error("list_offsets run from " + std::to_string(off[0]) + " to " + std::to_string(off[n]) +
                              ", expected 0 to " + std::to_string(count) + " (the number of list_partners)");
+  bool has_lower = false;  // a full list, or one that must be read as one
   for (int i = 0; i < n; ++i) {
     if (off[i + 1] < off[i]) throw std::runtime_error("list_offsets fall at row " + std::to_string(i));
-    for (int e = off[i]; e < off[i + 1]; ++e)
+    for (int e = off[i]; e < off[i + 1]; ++e) {
       if (part[e] < 0 || part[e] >= n || part[e] == i)
         throw std::runtime_error("list_partners[" + std::to_string(e) + "] = " + std::to_string(part[e]) +
                                  " is not a partner of row " + std::to_string(i) + " of " + std::to_string(n));
+      has_lower = has_lower || part[e] < i;
+    }
   }
+  saved.history = in.real("list_history", std::size_t(count), 3).values;
+  // A half list has no partner below its row; a full list of any contact
+  // has one. Converted only when the layouts differ, so that a resume in
+  // the same layout continues bit for bit.
+  if (half ? has_lower : !has_lower && count > 0) saved = detail::convert_saved_list(saved, n, half);
+  const int kept = static_cast<int>(saved.partners.size());
   // Offsets and build positions are exact-sized; partners and history get
   // the usual spare fifth.
   auto upload = [](auto& view, const auto& values, const char* label, std::size_t rows, bool exact) {
@@ -289,17 +426,17 @@ void NeighbourList<Space>::restore(const StateArrays& in, int n, long build_coun
     std::copy(values.begin(), values.end(), h.data());
     Kokkos::deep_copy(view, h);
   };
-  upload(offsets, off, "tumble::NeighbourList::offsets", std::size_t(n) + 1, true);
-  upload(partners, part, "tumble::NeighbourList::partners", std::size_t(count), false);
-  upload(history, in.real("list_history", std::size_t(count), 3).values, "tumble::NeighbourList::history",
-         std::size_t(count), false);
+  upload(offsets, saved.offsets, "tumble::NeighbourList::offsets", std::size_t(n) + 1, true);
+  upload(partners, saved.partners, "tumble::NeighbourList::partners", std::size_t(kept), false);
+  upload(history, saved.history, "tumble::NeighbourList::history", std::size_t(kept), false);
   upload(x_at_build, in.real("x_at_build", std::size_t(n), 3).values, "tumble::NeighbourList::x_at_build",
          std::size_t(n), true);
   if (!stale.data()) stale = Kokkos::View<int, Space>("tumble::NeighbourList::stale");
   // The checkpoint was written at the end of a step whose list was valid.
   Kokkos::deep_copy(stale, 0);
-  entries = count;
+  entries = kept;
   builds = build_count;
+  index_partners(n);
 }
 
 }  // namespace tumble

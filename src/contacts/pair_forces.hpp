@@ -4,127 +4,21 @@
 // itself is laws::contact_response; this file only supplies the pair
 // geometry.
 //
-// Deterministic mode: one kernel, one thread per particle, pairs then walls,
-// each particle summing only its own contacts in list order (bitwise
-// independent of the thread count). Atomic mode: the walls and gravity
-// first, then each pair evaluated once from its owner row and scattered.
+// Deterministic mode over a full list: one kernel, one thread per particle
+// (or its lanes on a GPU), pairs then walls, each particle summing only its
+// own contacts in list order (bitwise independent of the thread count).
+// Over a half list: contacts/pair_forces_half.hpp. Atomic mode (always a
+// half list): the walls and gravity first, then each pair evaluated once
+// from its row and scattered.
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <algorithm>
-#include <cmath>
 #include <type_traits>
 
-#include "contacts/neighbour_list.hpp"
-#include "laws/hertz_mindlin.hpp"
-#include "particles/particle_state.hpp"
-#include "walls/wall_forces.hpp"
+#include "contacts/pair_entry.hpp"
+#include "contacts/pair_forces_half.hpp"
 
 namespace tumble {
-
-// Mixed contact constants for every pair of particle materials.
-template <class Space>
-struct PairTable {
-  Kokkos::View<laws::PairParams*, Space> params;  // [a * materials + b]
-  int materials = 0;
-};
-
-// Geometry of the contact of particle `self` with particle `other` as seen
-// from `self`, given d = x_other - x_self and |d|^2 < (R_self + R_other)^2.
-// Written so that swapping the two gives the exact negatives (normal,
-// relative velocity), see neighbour_list.hpp. The overlap one step earlier
-// is exact: the drift that led here moved both centres by dt times the
-// velocities they have now.
-KOKKOS_INLINE_FUNCTION void pair_geometry(const PartnerRecord& self, const PartnerRecord& other, Vec3 d, double dist2,
-                                          double dt, laws::ContactGeometry& g) {
-  const double sum = self.radius + other.radius;
-  const double dist = std::sqrt(dist2);
-  g.normal = (1.0 / dist) * d;
-  g.overlap = sum - dist;
-  const Vec3 v_self = self.v + cross(self.w, self.radius * g.normal);
-  const Vec3 v_other = other.v + cross(other.w, (-other.radius) * g.normal);
-  g.velocity = v_self - v_other;
-  g.r_eff = self.radius * other.radius / sum;
-  g.m_eff = 1.0 / (self.inv_mass + other.inv_mass);
-  g.lever = self.radius;
-  g.radius = self.radius;
-  g.overlap_before = sum - norm(d - dt * (other.v - self.v));
-}
-
-// Evaluates list entry e (particle `self` with partner j, loaded into
-// `other`) and updates its history; false when the pair does not touch (the
-// history is then dropped, and j's velocity and spin are never read).
-template <class Space, class Hist, class Params>
-KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const PartnerRecord& self, int j,
-                                           const Hist& hist, const Params& params, int materials, int e, double dt,
-                                           PartnerRecord& other, laws::ContactGeometry& g, laws::ContactResponse& r) {
-  load_position(p, j, other);
-  const Vec3 d = other.x - self.x;
-  const double sum = self.radius + other.radius;
-  const double dist2 = norm2(d);
-  if (dist2 >= sum * sum) {
-    hist(e, 0) = hist(e, 1) = hist(e, 2) = 0.0;
-    return false;
-  }
-  load_motion(p, j, other);
-  pair_geometry(self, other, d, dist2, dt, g);
-  Vec3 delta_t = load3(hist, e);
-  r = laws::contact_response(params(self.material * materials + other.material), g, dt, delta_t);
-  store3(hist, e, delta_t);
-  return true;
-}
-
-// What both contact kernels read of the list and the pair table, copied
-// out once (CUDA lambdas capture Views by value, never members of `this`).
-template <class Space>
-struct PairEntries {
-  Kokkos::View<int, Space> stale;  // nonzero: the list is stale, the kernels do nothing (integration/velocity_verlet)
-  Kokkos::View<int*, Space> off, part;
-  typename NeighbourList<Space>::Vectors hist;
-  Kokkos::View<laws::PairParams*, Space> params;
-  int nm;
-  int lanes;  // vector lanes per particle in the deterministic kernel (1: one thread per particle)
-};
-
-// The sum of a particle's pair contacts; a reduction value across vector
-// lanes (Kokkos joins it with += and starts it default-constructed).
-struct PairTotal {
-  Vec3 force{0.0, 0.0, 0.0};
-  Vec3 torque{0.0, 0.0, 0.0};
-  double rolling = 0.0;
-  KOKKOS_INLINE_FUNCTION PairTotal& operator+=(const PairTotal& o) {
-    force += o.force;
-    torque += o.torque;
-    rolling += o.rolling;
-    return *this;
-  }
-  KOKKOS_INLINE_FUNCTION void operator+=(const volatile PairTotal& o) volatile {
-    force.x += o.force.x;
-    force.y += o.force.y;
-    force.z += o.force.z;
-    torque.x += o.torque.x;
-    torque.y += o.torque.y;
-    torque.z += o.torque.z;
-    rolling += o.rolling;
-  }
-};
-
-// Particle i's load from its pair total, gravity and walls, stored. Walls
-// after pairs, summed apart and then added: the order of the separate pair
-// and wall kernels that one kernel replaced.
-template <class Space>
-KOKKOS_INLINE_FUNCTION void store_total(const ParticleState<Space>& p, int i, Vec3 f, Vec3 t, double roll,
-                                        const WallContactSum<Space>& walls_of) {
-  if (walls_of.nw > 0) {
-    const WallSum s = walls_of(i);
-    walls_of.record(i, s);
-    f = f + s.force;
-    t = t + s.torque;
-    roll += s.rolling;
-  }
-  store3(p.load, i, f);
-  p.load(i, 3) = roll;
-  store3(p.torque, i, t);
-}
 
 // Deterministic mode: one kernel; each particle sums its own pairs in row
 // order, then its walls. One thread per particle (the CPU backends).
@@ -196,8 +90,9 @@ void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const Pai
       });
 }
 
-// Atomic mode: gravity and walls first, then every pair once from its owner
-// row (the lower index), scattered to both particles with atomic adds.
+// Atomic mode: gravity and walls first, then every pair once from its row
+// of the half list (the lower index), scattered to both particles with
+// atomic adds.
 template <class Space>
 void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Space>& entries,
                            const WallContactSum<Space>& walls_of, Vec3 gravity, double dt) {
@@ -214,11 +109,7 @@ void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Spac
         Vec3 f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};
         double roll = 0.0;
         for (int k = e.off(i); k < e.off(i + 1); ++k) {
-          const int j = e.part(k);
-          if (j < i) {  // the pair is evaluated from its owner row (lower index)
-            e.hist(k, 0) = e.hist(k, 1) = e.hist(k, 2) = 0.0;
-            continue;
-          }
+          const int j = e.part(k);  // j > i: the half list holds each pair once, in the lower row
           PartnerRecord other;
           laws::ContactGeometry g;
           laws::ContactResponse r;
@@ -254,8 +145,13 @@ void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<S
                             const PairTable<Space>& table, const WallSet<Space>& walls, WallContacts<Space>& wall_contacts,
                             const BodyMotion& body, Vec3 gravity, double dt, Accumulation mode, int lanes) {
   const WallContactSum<Space> walls_of(p, walls, wall_contacts, body, dt);
-  const PairEntries<Space> entries{list.stale, list.offsets, list.partners, list.history, table.params, table.materials, lanes};
-  if (mode == Accumulation::deterministic && lanes > 1)
+  const PairEntries<Space> entries{list.stale,        list.offsets,         list.partners,
+                                   list.history,      table.params,         table.materials,
+                                   lanes,             list.partner_offsets, list.partner_entries,
+                                   list.results};
+  if (mode == Accumulation::deterministic && list.half)
+    contact_forces_half(p, entries, walls_of, gravity, dt);
+  else if (mode == Accumulation::deterministic && lanes > 1)
     contact_forces_deterministic_lanes(p, entries, walls_of, gravity, dt);
   else if (mode == Accumulation::deterministic)
     contact_forces_deterministic(p, entries, walls_of, gravity, dt);

@@ -52,7 +52,8 @@ class Simulation {
   const StepCounters& counters() const { return counters_; }
   BodyMotion body_motion() const { return motion_at(time_); }
   int particle_count() const { return p_.n; }
-  int neighbour_entries() const { return list_.entries; }
+  int neighbour_entries() const { return list_.entries; }  // stored entries (one per pair in a half list)
+  bool half_list() const { return list_.half; }
 
   HostParticles download() const;
   SimulationCheckpoint checkpoint() const;
@@ -74,8 +75,8 @@ class Simulation {
   ForceProfile profile_forces(int repeats);
 
   // The neighbour list as (row id, partner id) pairs, global ids, in list
-  // order; the atomic mode's non-owner entries included (tests compare it
-  // with a brute-force search).
+  // order; a half list's entries both ways round (tests compare it with a
+  // brute-force search).
   std::vector<std::array<std::int64_t, 2>> neighbour_pairs() const;
 
   double kinetic_energy() const;

@@ -44,6 +44,7 @@ class SimulationEngine final : public Engine {
   std::size_t device_bytes() const override { return sim_.device_bytes(); }
   std::size_t wall_grid_bytes() const override { return sim_.wall_grid_bytes(); }
   int neighbour_entries() const override { return sim_.neighbour_entries(); }
+  bool half_list() const override { return sim_.half_list(); }
   std::vector<std::array<std::int64_t, 2>> neighbour_pairs() const override { return sim_.neighbour_pairs(); }
   ForceProfile profile_forces(int repeats) override { return sim_.profile_forces(repeats); }
 

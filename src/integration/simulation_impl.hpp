@@ -149,6 +149,11 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
   if (model.dt <= 0.0) throw InputError("simulation: time step must be > 0");
   constexpr bool host = std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value;
   pair_lanes_ = host ? 1 : 4;
+  // The list layout (model/accumulation.hpp): "auto" is the half list on
+  // the CPU backends and the full list on a GPU.
+  const bool deterministic = model.accumulation == Accumulation::deterministic;
+  list_.half = !deterministic || model.pair_list == PairList::half || (model.pair_list == PairList::automatic && host);
+  list_.transposed = list_.half && deterministic;
   const double r_max = upload_particles();
   list_.skin = model.skin > 0.0 ? model.skin : 0.4 * r_max;  // 0.2 diameters: measured best of 0.1, 0.2, 0.3 d
   cell_size_ = std::max(2.0 * r_max + list_.skin, 1e-12);
@@ -201,7 +206,7 @@ void Simulation<Space>::rebuild(bool reorder) {
     grid_.bin(p_, cell_size_);
     ++counters_.reorders;
   }
-  list_.build(p_, grid_, model_.accumulation);
+  list_.build(p_, grid_);
   ++counters_.list_builds;
   last_list_steps_ = steps_since_build_;
   steps_since_build_ = 0;
@@ -485,7 +490,10 @@ std::vector<std::array<std::int64_t, 2>> Simulation<Space>::neighbour_pairs() co
   std::vector<std::array<std::int64_t, 2>> pairs;
   pairs.reserve(part.size());
   for (int i = 0; i < p_.n; ++i)
-    for (int e = off[i]; e < off[i + 1]; ++e) pairs.push_back({ids[i], ids[part[e]]});
+    for (int e = off[i]; e < off[i + 1]; ++e) {
+      pairs.push_back({ids[i], ids[part[e]]});
+      if (list_.half) pairs.push_back({ids[part[e]], ids[i]});  // the row the half list leaves out
+    }
   return pairs;
 }
 

@@ -1,10 +1,20 @@
-// model/accumulation: how contact forces are summed (see neighbour_list.hpp).
-//  deterministic: full neighbour list, each particle sums its own contacts in
-//                 a fixed order; bitwise identical for any thread count.
-//  atomic:        each pair evaluated once, scattered with atomic adds;
-//                 half the law evaluations, order (and rounding) varies.
+// model/accumulation: how contact forces are summed, and the neighbour-list
+// layout they are summed over (contacts/neighbour_list.hpp).
+//  deterministic: each particle sums its own contacts in a fixed order;
+//                 bitwise identical for any thread count.
+//  atomic:        each pair evaluated once and scattered to both particles
+//                 with atomic adds; order (and rounding) varies.
+// PairList (`[neighbour] list`), deterministic mode only:
+//  half:      each pair stored and evaluated once; the per-entry forces are
+//             gathered by each particle in a fixed order (two kernels).
+//  full:      each pair stored in both rows and evaluated from both sides
+//             (one kernel, twice the law evaluations).
+//  automatic: half on the CPU backends (measured faster there,
+//             benchmarks/RESULTS.md), full on a GPU (the layout measured
+//             there so far). The atomic mode always uses the half list.
 #pragma once
 
 namespace tumble {
 enum class Accumulation { deterministic, atomic };
+enum class PairList { automatic, half, full };
 }  // namespace tumble

@@ -28,6 +28,7 @@ struct Model {
   double skin = 0.0;          // neighbour-list skin, m
   int reorder_every = 10;     // re-order particles by cell every this many list builds (0: never)
   Accumulation accumulation = Accumulation::deterministic;
+  PairList pair_list = PairList::automatic;  // neighbour-list layout (model/accumulation.hpp)
   int check_every = 50;       // steps between escape/NaN checks
 };
 

@@ -41,8 +41,10 @@ T.check(len(rows) == 2 * len(backends), f"{len(rows)} table rows for {len(backen
 for line in rows:
     cells = [c.strip() for c in line.strip("|").split("|")]
     T.check(cells[0] in backends, f"row backend {cells[0]}")
-    T.check(cells[3] in ("150", "300"), f"row particle count {cells[3]}")
-    T.check(float(cells[5]) > 0, f"row particle-steps/s {cells[5]} > 0")
+    T.check(cells[3] == "half", f"row list layout {cells[3]} (a CPU backend's default)")
+    T.check(cells[4] in ("150", "300"), f"row particle count {cells[4]}")
+    T.check(cells[5] == "20", f"row steps {cells[5]}")
+    T.check(float(cells[6]) > 0, f"row particle-steps/s {cells[6]} > 0")
 
 with open(out_json) as f:
     data = json.load(f)
@@ -58,6 +60,8 @@ for r in jrows:
     for key in ("list_build_us_per_step", "integration_us_per_step", "host_wait_us_per_step"):
         T.check(r[key] >= 0, f"{where}: {key} = {r[key]} >= 0")
     T.check(r["contacts_us_per_step"] > 0, f"{where}: contacts time > 0")
+    # The CPU backends default to the half list, a GPU to the full one (model/accumulation.hpp).
+    T.check(r["list"] == ("full" if r["backend"] == "cuda" else "half"), f"{where}: list layout {r['list']}")
     T.check(r["entries_per_particle"] > 0, f"{where}: list entries per particle {r['entries_per_particle']}")
     T.check(r["device_bytes_per_particle"] > 0, f"{where}: bytes per particle")
     T.check(r["copy_bandwidth_bytes_per_second"] > 0, f"{where}: copy bandwidth")

@@ -1,8 +1,8 @@
 // The contact search against brute force, on a pouring bed (tests/support/bed):
 //  - the neighbour list (Simulation::neighbour_pairs), right after a
 //    build, holds exactly the ordered pairs (i, j), i != j, with
-//    |x_j - x_i| < R_i + R_j + skin (docs/physics.md section 9: a FULL
-//    list, both rows, in both accumulation modes), and between builds
+//    |x_j - x_i| < R_i + R_j + skin (docs/physics.md section 9; a half
+//    list once, in the lower row; a full list in both rows), and between builds
 //    still every pair in contact; after many rebuilds and re-orderings;
 //  - re-ordering (rebuild_now(true)) puts the particles in the Morton
 //    (Z-order) order of their cells, cells of size 2 R_max + skin over the
@@ -65,7 +65,15 @@ void check_list_against_brute_force(const Simulation<Space>& sim, double skin, b
   const auto listed = sim.neighbour_pairs();
   const std::set<Pair> unique(listed.begin(), listed.end());
   REQUIRE(unique.size() == listed.size());  // no entry twice
-  REQUIRE(static_cast<int>(listed.size()) == sim.neighbour_entries());
+  // A half list stores each pair once (neighbour_pairs gives it both ways
+  // round, the stored way first), in the row of the lower index.
+  const bool half = sim.half_list();
+  REQUIRE(static_cast<int>(listed.size()) == (half ? 2 : 1) * sim.neighbour_entries());
+  if (half) {
+    std::vector<int> index_of(h.n);
+    for (int i = 0; i < h.n; ++i) index_of[h.id[i]] = i;
+    for (std::size_t k = 0; k < listed.size(); k += 2) REQUIRE(index_of[listed[k][0]] < index_of[listed[k][1]]);
+  }
   const std::set<Pair> expected = brute_force_pairs(h, just_built ? skin : 0.0);
   std::vector<Pair> missing, extra;
   std::set_difference(expected.begin(), expected.end(), unique.begin(), unique.end(), std::back_inserter(missing));
@@ -79,7 +87,7 @@ void check_list_against_brute_force(const Simulation<Space>& sim, double skin, b
                                                        << first(extra) << ")");
   REQUIRE(missing.empty());
   if (just_built) REQUIRE(extra.empty());
-  // Both rows of every pair (a FULL list in both modes).
+  // Both ways round for every pair.
   for (const Pair& p : unique) REQUIRE(unique.count({p[1], p[0]}) == 1);
 }
 
@@ -149,13 +157,25 @@ TEMPLATE_LIST_TEST_CASE("the neighbour list holds exactly the pairs a brute-forc
   // by the run itself many times; forced rebuilds with and without
   // re-ordering in between. skin 0 means the default 0.4 R_max.
   // Each mode once, one with the default skin and one with a case's.
-  const std::pair<Accumulation, double> runs[] = {{Accumulation::deterministic, 0.0}, {Accumulation::atomic, 0.0004}};
-  for (const auto& [mode, set_skin] : runs) {
+  // Both layouts of the deterministic mode (the atomic one is half).
+  struct Run {
+    Accumulation mode;
+    PairList layout;
+    double skin;
+  };
+  const Run runs[] = {{Accumulation::deterministic, PairList::half, 0.0},
+                      {Accumulation::deterministic, PairList::full, 0.0},
+                      {Accumulation::atomic, PairList::automatic, 0.0004}};
+  for (const auto& [mode, layout, set_skin] : runs) {
     {
-      const Model model = bed_model(mode, set_skin);
+      Model model = bed_model(mode, set_skin);
+      model.pair_list = layout;
       const double skin = skin_of(model);
       Simulation<TestType> sim(model);
-      INFO("mode " << (mode == Accumulation::deterministic ? "deterministic" : "atomic") << ", skin " << skin);
+      INFO("mode " << (mode == Accumulation::deterministic ? "deterministic" : "atomic") << ", "
+                   << (sim.half_list() ? "half" : "full") << " list, skin " << skin);
+      if (mode == Accumulation::atomic || layout == PairList::half) REQUIRE(sim.half_list());
+      if (layout == PairList::full) REQUIRE_FALSE(sim.half_list());
       check_list_against_brute_force(sim, skin, true);
       int contacts = 0;
       for (int round = 0; round < 6; ++round) {

@@ -64,3 +64,12 @@ TEST_CASE("the file's own errors keep their lines when overrides are given", "[c
   CHECK_THAT(error_of({"simulation.time_step=2e-7"}, text),
              Contains("two.toml" + line_tag(text, "friction = -0.3") + " [contact.particle_particle] friction = -0.3"));
 }
+
+TEST_CASE("[neighbour] list picks the layout, and a full list is refused for the atomic mode", "[config][unit]") {
+  CHECK(read_case_text(two_spheres, "two.toml").pair_list == PairList::automatic);
+  CHECK(read_case_text(two_spheres, "two.toml", {"neighbour.list=half"}).pair_list == PairList::half);
+  CHECK(read_case_text(two_spheres, "two.toml", {"neighbour.list=full"}).pair_list == PairList::full);
+  CHECK_THAT(error_of({"neighbour.list=quarter"}), Contains("[neighbour] list = \"quarter\"") && Contains("\"half\""));
+  CHECK_THAT(error_of({"simulation.accumulation=atomic", "neighbour.list=full"}),
+             Contains("[neighbour] list = \"full\": the atomic accumulation sums each pair once over the half list"));
+}

@@ -1,0 +1,125 @@
+// contacts/pair_entry: what the contact kernels (pair_forces.hpp,
+// pair_forces_half.hpp) share: the pair table, the geometry of one pair,
+// the evaluation of one list entry with its history, the views the kernels
+// read, and the storing of a particle's total load (pairs, gravity, walls).
+#pragma once
+#include <Kokkos_Core.hpp>
+#include <cmath>
+
+#include "contacts/neighbour_list.hpp"
+#include "laws/hertz_mindlin.hpp"
+#include "particles/particle_state.hpp"
+#include "walls/wall_forces.hpp"
+
+namespace tumble {
+
+// Mixed contact constants for every pair of particle materials.
+template <class Space>
+struct PairTable {
+  Kokkos::View<laws::PairParams*, Space> params;  // [a * materials + b]
+  int materials = 0;
+};
+
+// Geometry of the contact of particle `self` with particle `other` as seen
+// from `self`, given d = x_other - x_self and |d|^2 < (R_self + R_other)^2.
+// Written so that swapping the two gives the exact negatives (normal,
+// relative velocity), see neighbour_list.hpp. The overlap one step earlier
+// is exact: the drift that led here moved both centres by dt times the
+// velocities they have now.
+KOKKOS_INLINE_FUNCTION void pair_geometry(const PartnerRecord& self, const PartnerRecord& other, Vec3 d, double dist2,
+                                          double dt, laws::ContactGeometry& g) {
+  const double sum = self.radius + other.radius;
+  const double dist = std::sqrt(dist2);
+  g.normal = (1.0 / dist) * d;
+  g.overlap = sum - dist;
+  const Vec3 v_self = self.v + cross(self.w, self.radius * g.normal);
+  const Vec3 v_other = other.v + cross(other.w, (-other.radius) * g.normal);
+  g.velocity = v_self - v_other;
+  g.r_eff = self.radius * other.radius / sum;
+  g.m_eff = 1.0 / (self.inv_mass + other.inv_mass);
+  g.lever = self.radius;
+  g.radius = self.radius;
+  g.overlap_before = sum - norm(d - dt * (other.v - self.v));
+}
+
+// Evaluates list entry e (particle `self` with partner j, loaded into
+// `other`) and updates its history; false when the pair does not touch (the
+// history is then dropped, and j's velocity and spin are never read).
+template <class Space, class Hist, class Params>
+KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const PartnerRecord& self, int j,
+                                           const Hist& hist, const Params& params, int materials, int e, double dt,
+                                           PartnerRecord& other, laws::ContactGeometry& g, laws::ContactResponse& r) {
+  load_position(p, j, other);
+  const Vec3 d = other.x - self.x;
+  const double sum = self.radius + other.radius;
+  const double dist2 = norm2(d);
+  if (dist2 >= sum * sum) {
+    hist(e, 0) = hist(e, 1) = hist(e, 2) = 0.0;
+    return false;
+  }
+  load_motion(p, j, other);
+  pair_geometry(self, other, d, dist2, dt, g);
+  Vec3 delta_t = load3(hist, e);
+  r = laws::contact_response(params(self.material * materials + other.material), g, dt, delta_t);
+  store3(hist, e, delta_t);
+  return true;
+}
+
+// What both contact kernels read of the list and the pair table, copied
+// out once (CUDA lambdas capture Views by value, never members of `this`).
+template <class Space>
+struct PairEntries {
+  Kokkos::View<int, Space> stale;  // nonzero: the list is stale, the kernels do nothing (integration/velocity_verlet)
+  Kokkos::View<int*, Space> off, part;
+  typename NeighbourList<Space>::Vectors hist;
+  Kokkos::View<laws::PairParams*, Space> params;
+  int nm;
+  int lanes;  // vector lanes per particle in the deterministic kernels (1: one thread per particle)
+  // Half list, deterministic mode: the transposed index and the per-entry
+  // results (contacts/neighbour_list.hpp).
+  Kokkos::View<int*, Space> partner_off, partner_entry;
+  typename NeighbourList<Space>::Results results;
+};
+
+// The sum of a particle's pair contacts; a reduction value across vector
+// lanes (Kokkos joins it with += and starts it default-constructed).
+struct PairTotal {
+  Vec3 force{0.0, 0.0, 0.0};
+  Vec3 torque{0.0, 0.0, 0.0};
+  double rolling = 0.0;
+  KOKKOS_INLINE_FUNCTION PairTotal& operator+=(const PairTotal& o) {
+    force += o.force;
+    torque += o.torque;
+    rolling += o.rolling;
+    return *this;
+  }
+  KOKKOS_INLINE_FUNCTION void operator+=(const volatile PairTotal& o) volatile {
+    force.x += o.force.x;
+    force.y += o.force.y;
+    force.z += o.force.z;
+    torque.x += o.torque.x;
+    torque.y += o.torque.y;
+    torque.z += o.torque.z;
+    rolling += o.rolling;
+  }
+};
+
+// Particle i's load from its pair total, gravity and walls, stored. Walls
+// after pairs, summed apart and then added: the order of the separate pair
+// and wall kernels that one kernel replaced.
+template <class Space>
+KOKKOS_INLINE_FUNCTION void store_total(const ParticleState<Space>& p, int i, Vec3 f, Vec3 t, double roll,
+                                        const WallContactSum<Space>& walls_of) {
+  if (walls_of.nw > 0) {
+    const WallSum s = walls_of(i);
+    walls_of.record(i, s);
+    f = f + s.force;
+    t = t + s.torque;
+    roll += s.rolling;
+  }
+  store3(p.load, i, f);
+  p.load(i, 3) = roll;
+  store3(p.torque, i, t);
+}
+
+}  // namespace tumble
