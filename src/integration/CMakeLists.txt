@@ -18,3 +18,5 @@ endforeach()
 target_sources(tumble_engine PRIVATE engine_factory.cpp)
 # What a backend runs on and its copy bandwidth (tumble bench, tumble info).
 target_sources(tumble_engine PRIVATE device_info.cpp)
+# The device-memory bound checked before a GPU engine allocates (plain).
+target_sources(tumble_engine PRIVATE memory_estimate.cpp)

@@ -39,6 +39,19 @@ struct Describe {
   }
 };
 
+struct FreeMemory {
+  template <class Space>
+  double operator()() const {
+#ifdef KOKKOS_ENABLE_CUDA
+    if constexpr (std::is_same_v<Space, Kokkos::Cuda>) {
+      std::size_t free = 0, total = 0;
+      if (cudaMemGetInfo(&free, &total) == cudaSuccess) return static_cast<double>(free);
+    }
+#endif
+    return 0.0;
+  }
+};
+
 struct Bandwidth {
   std::size_t bytes;
   template <class Space>
@@ -70,5 +83,7 @@ void require_backend(const std::string& backend) { check_backend_name(backend); 
 std::string device_description(const std::string& backend) { return with_backend(backend, Describe{}); }
 
 double copy_bandwidth(const std::string& backend, std::size_t bytes) { return with_backend(backend, Bandwidth{bytes}); }
+
+double device_free_bytes(const std::string& backend) { return with_backend(backend, FreeMemory{}); }
 
 }  // namespace tumble

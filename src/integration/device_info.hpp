@@ -22,4 +22,8 @@ std::string device_description(const std::string& backend);
 // backend's memory space.
 double copy_bandwidth(const std::string& backend, std::size_t bytes);
 
+// Free device memory in bytes for a GPU backend (cudaMemGetInfo); 0 for the
+// host backends (their memory is checked against /proc/meminfo elsewhere).
+double device_free_bytes(const std::string& backend);
+
 }  // namespace tumble

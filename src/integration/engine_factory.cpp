@@ -7,6 +7,8 @@
 #include <string>
 
 #include "core/error.hpp"
+#include "integration/device_info.hpp"
+#include "integration/memory_estimate.hpp"
 #include "integration/simulation_engine.hpp"
 
 namespace tumble {
@@ -36,7 +38,12 @@ int pair_lanes_from_environment() {
 }  // namespace
 
 std::unique_ptr<Engine> make_engine(const std::string& backend, const Model& model) {
-  return with_backend(backend, MakeEngine{model, pair_lanes_from_environment()});
+  const int lanes = pair_lanes_from_environment();
+  // A GPU's memory is checked before the first allocation (the host's is
+  // checked where the particles and grids are made).
+  if (const double free = device_free_bytes(backend); free > 0)
+    require_device_memory(model, device_description(backend), free);
+  return with_backend(backend, MakeEngine{model, lanes});
 }
 
 }  // namespace tumble

@@ -1,0 +1,67 @@
+// integration/memory_estimate: see memory_estimate.hpp. The byte counts
+// follow the arrays of particles/particle_state.hpp,
+// contacts/neighbour_list.hpp, contacts/cell_grid.hpp, walls/ and
+// walls/grid_band.hpp; tests/physics/memory_estimate_test.cpp checks the
+// bound against Simulation::device_bytes.
+#include "integration/memory_estimate.hpp"
+
+#include <cstdio>
+
+#include "core/error.hpp"
+
+namespace tumble {
+namespace {
+
+constexpr double candidates_per_particle = 14.0;
+constexpr double spare = 1.2;  // NeighbourList::grow keeps a fifth more
+
+std::string gib(double bytes) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2f GiB", bytes / (1024.0 * 1024.0 * 1024.0));
+  return text;
+}
+
+}  // namespace
+
+DeviceMemoryEstimate estimate_device_memory(const Model& model) {
+  const double n = static_cast<double>(model.particles.size());
+  const double walls = static_cast<double>(model.walls.size());
+  // Four records of 4 doubles, torque, 1/I, species, id; the re-ordering's
+  // permutation and the cell grid (cell of each particle, members, and at
+  // most 8 n + 4096 cell starts).
+  const double state = 4 * 32.0 + 24.0 + 8.0 + 4.0 + 8.0 + 4.0 + 2 * 4.0 + 8 * 4.0;
+  // Per stored entry: partner, history, the rebuild's kept history and
+  // partner id; in the deterministic mode a half list's entry also 64 bytes
+  // of results and its place in the transposed index. The half list stores
+  // half the candidates; the atomic mode always uses it. The deterministic
+  // mode's layout may depend on the backend ("auto"): the larger is taken.
+  const bool atomic = model.accumulation == Accumulation::atomic;
+  const double entry = 4.0 + 24.0 + 24.0 + 8.0;
+  const double full_list = atomic ? 0.0 : candidates_per_particle * entry;
+  const double half_list = 0.5 * candidates_per_particle * (entry + (atomic ? 0.0 : 64.0 + 4.0));
+  // Offsets, counts, kept offsets, row of id, transposed offsets; build positions.
+  const double rows = 5 * 4.0 + 24.0;
+  const double wall_history = walls * 24.0 + 8.0;  // per wall, and the drive torque
+  DeviceMemoryEstimate e;
+  e.particle_bytes = n * (state + spare * (full_list > half_list ? full_list : half_list) + rows + wall_history) +
+                     4096 * 4.0;
+  for (const WallInput& w : model.walls) {
+    // A band block holds the 5^3 nodes of 4^3 cells at 16 bytes a node, and
+    // each block of the grid has a 4-byte slot.
+    const double nodes = static_cast<double>(w.phi.size());
+    e.grid_bytes += nodes * (125.0 / 64.0 * 16.0 + 4.0 / 64.0) + 4.0 * 125.0 * 16.0;
+  }
+  return e;
+}
+
+void require_device_memory(const Model& model, const std::string& device, double free_bytes) {
+  if (free_bytes <= 0) return;
+  const DeviceMemoryEstimate e = estimate_device_memory(model);
+  if (e.total() <= 0.9 * free_bytes) return;
+  throw InputError(device + " has " + gib(free_bytes) + " free, the case needs about " + gib(e.total()) + " (" +
+                   std::to_string(model.particles.size()) + " particles: " + gib(e.particle_bytes) +
+                   "; wall grids: " + gib(e.grid_bytes) +
+                   "); use fewer or larger particles, a coarser grid.spacing, or a CPU backend (--backend openmp)");
+}
+
+}  // namespace tumble
