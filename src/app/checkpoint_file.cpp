@@ -18,6 +18,18 @@ InputError damaged(const std::string& path, const std::exception& e) {
   return InputError(std::string(e.what()) + " (" + path + " is damaged or not a tumble checkpoint)");
 }
 
+// A changed or damaged value of a readable file.
+InputError changed(const std::string& path, const std::string& what) {
+  return InputError("checkpoint " + path + ": " + what + " (the file was changed or damaged)");
+}
+
+// A time attribute must be a time: a NaN or a negative one would make a run
+// loop forever or never, or a checkpoint look older or newer than it is.
+void require_time(const std::string& path, const char* name, double t) {
+  if (!std::isfinite(t) || t < 0)
+    throw changed(path, std::string("attribute '") + name + "' = " + std::to_string(t) + " is not a time");
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const SimulationCheckpoint& c, const RunProgress& progress) {
@@ -65,15 +77,11 @@ SimulationCheckpoint read_checkpoint(const std::string& path, RunProgress& progr
   c.list_builds = b.int64_attribute("list_builds");
   progress.phase = b.string_attribute("phase");
   progress.rotation_start = b.double_attribute("rotation_start");
-  // A time that is not a time would make the run loop forever or never.
-  const auto bad = [&](const std::string& what) {
-    return InputError("checkpoint " + path + ": " + what + " (the file was changed or damaged)");
-  };
-  if (!std::isfinite(c.time) || c.time < 0) throw bad("attribute 'time' = " + std::to_string(c.time) + " is not a time");
-  if (c.step < 0) throw bad("attribute 'step' = " + std::to_string(c.step) + " is negative");
-  if (c.list_builds < 0) throw bad("attribute 'list_builds' = " + std::to_string(c.list_builds) + " is negative");
-  if (!std::isfinite(progress.rotation_start) || progress.rotation_start < 0)
-    throw bad("attribute 'rotation_start' = " + std::to_string(progress.rotation_start) + " is not a time");
+  require_time(path, "time", c.time);
+  if (c.step < 0) throw changed(path, "attribute 'step' = " + std::to_string(c.step) + " is negative");
+  if (c.list_builds < 0)
+    throw changed(path, "attribute 'list_builds' = " + std::to_string(c.list_builds) + " is negative");
+  require_time(path, "rotation_start", progress.rotation_start);
   progress.case_text = b.string_attribute("case");
   progress.backend = b.string_attribute("backend");
   const auto mixing = b.string_attributes.find("mixing_csv");
@@ -92,11 +100,7 @@ double checkpoint_time(const std::string& path) {
   } catch (const std::exception& e) {
     throw damaged(path, e);
   }
-  // Which of two checkpoints is the later is decided on this time: one that
-  // is not a time must not make a file look older or newer than it is.
-  if (!std::isfinite(t) || t < 0)
-    throw InputError("checkpoint " + path + ": attribute 'time' = " + std::to_string(t) +
-                     " is not a time (the file was changed or damaged)");
+  require_time(path, "time", t);  // which of two checkpoints is the later is decided on it
   return t;
 }
 

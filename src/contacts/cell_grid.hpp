@@ -14,6 +14,23 @@
 
 namespace tumble {
 
+// Sorts v(begin) .. v(end - 1) ascending, in place, by insertion: the runs
+// this sorts (a cell's particles, a particle's entries in the transposed
+// neighbour index) are a few elements long, and filling them with atomics
+// left them in an order that depends on thread timing.
+template <class View>
+KOKKOS_INLINE_FUNCTION void sort_short_run(const View& v, int begin, int end) {
+  for (int a = begin + 1; a < end; ++a) {
+    const auto value = v(a);
+    int b = a - 1;
+    while (b >= begin && v(b) > value) {
+      v(b + 1) = v(b);
+      --b;
+    }
+    v(b + 1) = value;
+  }
+}
+
 struct CellGridShape {
   double origin[3];
   double inv_cell;
@@ -114,17 +131,8 @@ class CellGrid {
     // The atomic fill order depends on thread timing; sorting each (small)
     // cell restores a deterministic order.
     Kokkos::parallel_for(
-        "tumble::CellGrid::sort_cells", Kokkos::RangePolicy<Space>(0, nc), KOKKOS_LAMBDA(int c) {
-          for (int a = start(c) + 1; a < start(c + 1); ++a) {
-            const int value = members(a);
-            int b = a - 1;
-            while (b >= start(c) && members(b) > value) {
-              members(b + 1) = members(b);
-              --b;
-            }
-            members(b + 1) = value;
-          }
-        });
+        "tumble::CellGrid::sort_cells", Kokkos::RangePolicy<Space>(0, nc),
+        KOKKOS_LAMBDA(int c) { sort_short_run(members, start(c), start(c + 1)); });
   }
 };
 

@@ -265,17 +265,8 @@ class NeighbourList {
           }
         });
     Kokkos::parallel_for(
-        "tumble::NeighbourList::sort_partners", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int j) {
-          for (int a = poff(j) + 1; a < poff(j + 1); ++a) {
-            const int value = pent(a);
-            int b = a - 1;
-            while (b >= poff(j) && pent(b) > value) {
-              pent(b + 1) = pent(b);
-              --b;
-            }
-            pent(b + 1) = value;
-          }
-        });
+        "tumble::NeighbourList::sort_partners", Kokkos::RangePolicy<Space>(0, n),
+        KOKKOS_LAMBDA(int j) { sort_short_run(pent, poff(j), poff(j + 1)); });
   }
 
   // Public only because CUDA lambdas may not live in private members:

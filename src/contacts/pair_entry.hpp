@@ -4,7 +4,9 @@
 // read, and the storing of a particle's total load (pairs, gravity, walls).
 #pragma once
 #include <Kokkos_Core.hpp>
+#include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 #include "contacts/neighbour_list.hpp"
 #include "laws/hertz_mindlin.hpp"
@@ -80,6 +82,16 @@ struct PairEntries {
   Kokkos::View<int*, Space> partner_off, partner_entry;
   typename NeighbourList<Space>::Results results;
 };
+
+// The team policy of the GPU kernels that share a particle's list row among
+// `lanes` vector lanes: one particle per team member, 128 threads per GPU
+// block; a CPU team is one thread (its lanes run in order).
+template <class Space>
+Kokkos::TeamPolicy<Space> lane_policy(int n, int lanes) {
+  constexpr bool host = std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value;
+  const int team = host ? 1 : std::max(1, 128 / lanes);
+  return Kokkos::TeamPolicy<Space>((n + team - 1) / team, team, lanes);
+}
 
 // The sum of a particle's pair contacts; a reduction value across vector
 // lanes (Kokkos joins it with += and starts it default-constructed).

@@ -12,8 +12,6 @@
 // from its row and scattered.
 #pragma once
 #include <Kokkos_Core.hpp>
-#include <algorithm>
-#include <type_traits>
 
 #include "contacts/pair_entry.hpp"
 #include "contacts/pair_forces_half.hpp"
@@ -60,13 +58,9 @@ void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const Pai
                                         const WallContactSum<Space>& walls_of, Vec3 gravity, double dt) {
   const PairEntries<Space> e = entries;  // captured by value (CUDA lambdas)
   const int n = p.n;
-  const int lanes = e.lanes;
-  // 128 threads per GPU block; a CPU team is one thread (its lanes run in order).
-  constexpr bool host = std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value;
-  const int team = host ? 1 : std::max(1, 128 / lanes);
   using Policy = Kokkos::TeamPolicy<Space>;
   Kokkos::parallel_for(
-      "tumble::Contacts::forces_lanes", Policy((n + team - 1) / team, team, lanes),
+      "tumble::Contacts::forces_lanes", lane_policy<Space>(n, e.lanes),
       KOKKOS_LAMBDA(const typename Policy::member_type& m) {
         const int i = m.league_rank() * m.team_size() + m.team_rank();
         if (i >= n || e.stale() != 0) return;  // all lanes of a particle leave together

@@ -19,8 +19,6 @@
 // results per pair, written once and read twice per step.
 #pragma once
 #include <Kokkos_Core.hpp>
-#include <algorithm>
-#include <type_traits>
 
 #include "contacts/pair_entry.hpp"
 
@@ -87,11 +85,8 @@ void contact_forces_half(const ParticleState<Space>& p, const PairEntries<Space>
   // A GPU: a particle's entries shared by `lanes` vector lanes, as in the
   // full-list kernel (pair_forces.hpp); the gather's lanes joined by
   // Kokkos' fixed shuffle tree, so the result does not depend on scheduling.
-  const int lanes = e.lanes;
-  constexpr bool host = std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value;
-  const int team = host ? 1 : std::max(1, 128 / lanes);
   using Policy = Kokkos::TeamPolicy<Space>;
-  const Policy policy((n + team - 1) / team, team, lanes);
+  const Policy policy = lane_policy<Space>(n, e.lanes);
   Kokkos::parallel_for(
       "tumble::Contacts::pair_results_lanes", policy, KOKKOS_LAMBDA(const typename Policy::member_type& m) {
         const int i = m.league_rank() * m.team_size() + m.team_rank();

@@ -5,6 +5,7 @@
 // bound against Simulation::device_bytes.
 #include "integration/memory_estimate.hpp"
 
+#include <algorithm>
 #include <cstdio>
 
 #include "core/error.hpp"
@@ -43,7 +44,7 @@ DeviceMemoryEstimate estimate_device_memory(const Model& model) {
   const double rows = 5 * 4.0 + 24.0;
   const double wall_history = walls * 24.0 + 8.0;  // per wall, and the drive torque
   DeviceMemoryEstimate e;
-  e.particle_bytes = n * (state + spare * (full_list > half_list ? full_list : half_list) + rows + wall_history) +
+  e.particle_bytes = n * (state + spare * std::max(full_list, half_list) + rows + wall_history) +
                      4096 * 4.0;
   for (const WallInput& w : model.walls) {
     // A band block holds the 5^3 nodes of 4^3 cells at 16 bytes a node, and
