@@ -42,7 +42,7 @@ DeviceMemoryEstimate estimate_device_memory(const Model& model) {
   const double half_list = 0.5 * candidates_per_particle * (entry + (atomic ? 0.0 : 64.0 + 4.0));
   // Offsets, counts, kept offsets, row of id, transposed offsets; build positions.
   const double rows = 5 * 4.0 + 24.0;
-  const double wall_history = walls * 24.0 + 8.0;  // per wall, and the drive torque
+  const double wall_history = walls * 24.0 + 8.0 + 4.0;  // per wall, the drive torque and the touched mask
   DeviceMemoryEstimate e;
   e.particle_bytes = n * (state + spare * std::max(full_list, half_list) + rows + wall_history) +
                      4096 * 4.0;

@@ -172,6 +172,7 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
   wall_contacts_.history =
       Kokkos::View<double* [3], Kokkos::LayoutRight, Space>("tumble::Walls::history",
                                                             std::max<std::size_t>(1, std::size_t(n) * walls_.count));
+  wall_contacts_.touched = Kokkos::View<std::uint32_t*, Space>("tumble::Walls::touched", std::max(1, n));
   wall_contacts_.drive = Kokkos::View<double*, Space>("tumble::Walls::drive_torque", std::max(1, n));
   wall_contacts_.escape = Kokkos::View<long long, Space>("tumble::Walls::escape");
   wall_contacts_.reset_escape();
@@ -473,6 +474,7 @@ ForceProfile Simulation<Space>::profile_forces(int repeats) {
   t.wall_seconds = timer.seconds() / repeats;
   Kokkos::deep_copy(list_.history, pair_history);
   Kokkos::deep_copy(wall_contacts_.history, wall_history);
+  wall_contacts_.all_touched();
   Kokkos::fence();
   timer.reset();
   for (int r = 0; r < repeats; ++r) rebuild(false);
@@ -554,6 +556,7 @@ template <class Space>
 std::size_t Simulation<Space>::device_bytes() const {
   return p_.bytes() + list_.bytes() + wall_grid_bytes() +
          wall_contacts_.history.extent(0) * 3 * sizeof(double) + wall_contacts_.drive.extent(0) * sizeof(double) +
+         wall_contacts_.touched.extent(0) * sizeof(std::uint32_t) +
          (grid_.cell_start.extent(0) + 2 * grid_.cell_of.extent(0)) * sizeof(int);
 }
 

@@ -1,6 +1,11 @@
 // walls/wall_forces: contacts of every particle with every wall, through the
 // same law as particle-particle (a wall is a body of infinite radius and
-// mass: R* = R_i, m* = m_i). One history slot per particle and wall.
+// mass: R* = R_i, m* = m_i). One history slot per particle and wall, and
+// per particle a mask of the slots that may hold a non-zero history: a
+// particle touches one to three of the study's 11 walls, and clearing the
+// other slots at every step wrote 264 bytes per particle and step for
+// nothing. A slot whose bit is clear holds zeros, so it is neither read
+// nor cleared; the results are bitwise those of clearing every slot.
 // `WallContactSum` evaluates the walls of one particle; contacts/pair_forces
 // calls it in the same kernel as the particle's pair contacts (one pass over
 // the particles instead of two), and compute_wall_forces runs it alone.
@@ -22,6 +27,7 @@
 #include <algorithm>
 #include <climits>
 #include <cmath>
+#include <cstdint>
 
 #include "laws/hertz_mindlin.hpp"
 #include "particles/particle_state.hpp"
@@ -33,6 +39,9 @@ namespace tumble {
 template <class Space>
 struct WallContacts {
   Kokkos::View<double* [3], Kokkos::LayoutRight, Space> history;  // [i * walls + k]
+  // Bit k of touched(i) clear: history slot (i, k) holds zeros. A set bit
+  // promises nothing, so `all_touched` is always safe (after a restore).
+  Kokkos::View<std::uint32_t*, Space> touched;
   Kokkos::View<laws::PairParams*, Space> params;  // [particle material * wall materials + wall material]
   int wall_materials = 0;
   Kokkos::View<long long, Space> escape;          // lowest id * walls + wall that escaped; no_escape if none
@@ -44,6 +53,9 @@ struct WallContacts {
   Kokkos::View<double*, Space> drive;
 
   void reset_escape() { Kokkos::deep_copy(escape, no_escape); }
+  void all_touched() { Kokkos::deep_copy(touched, ~std::uint32_t(0)); }
+  // Up to this many walls the mask is kept; beyond, every slot is treated as touched.
+  static constexpr int masked_walls = 32;
 
   // The history as the named host array "wall_history" ([n * walls][3]) of
   // checkpoints, and back; restore throws std::runtime_error on a size that
@@ -68,6 +80,7 @@ struct WallContacts {
       std::copy(values.begin(), values.end(), h.data());
       Kokkos::deep_copy(history, h);
     }
+    all_touched();
     Kokkos::deep_copy(drive, 0.0);
     if (in.reals.count("wall_drive_torque") == 0) return;
     const auto& torques = in.real("wall_drive_torque", std::size_t(n), 1).values;
@@ -92,6 +105,7 @@ struct WallContactSum {
   Kokkos::View<int*, Space> band_slot;
   Kokkos::View<BandNode*, Space> band_nodes;
   Kokkos::View<double* [3], Kokkos::LayoutRight, Space> hist;
+  Kokkos::View<std::uint32_t*, Space> touched;
   Kokkos::View<laws::PairParams*, Space> params;
   Kokkos::View<long long, Space> escape;
   Kokkos::View<double*, Space> drive;
@@ -102,15 +116,20 @@ struct WallContactSum {
   WallContactSum(const ParticleState<Space>& state, const WallSet<Space>& walls, const WallContacts<Space>& contacts,
                  const BodyMotion& motion, double step)
       : p(state), specs(walls.specs), band_slot(walls.band_slot), band_nodes(walls.band_nodes),
-        hist(contacts.history), params(contacts.params), escape(contacts.escape), drive(contacts.drive), body(motion), dt(step),
+        hist(contacts.history), touched(contacts.touched), params(contacts.params), escape(contacts.escape), drive(contacts.drive), body(motion), dt(step),
         nw(walls.count), nwm(contacts.wall_materials) {}
 
-  KOKKOS_INLINE_FUNCTION void clear(int i, int k) const {
-    hist(i * nw + k, 0) = hist(i * nw + k, 1) = hist(i * nw + k, 2) = 0.0;
+  // Clears slot (i, k) unless its bit in `was` says it already holds zeros.
+  KOKKOS_INLINE_FUNCTION void clear(int i, int k, std::uint32_t was) const {
+    if (was & (std::uint32_t(1) << (k & 31)))
+      hist(i * nw + k, 0) = hist(i * nw + k, 1) = hist(i * nw + k, 2) = 0.0;
   }
 
   KOKKOS_INLINE_FUNCTION WallSum operator()(int i) const {
     WallSum sum;
+    const bool masked = nw <= WallContacts<Space>::masked_walls;
+    const std::uint32_t was = masked ? touched(i) : ~std::uint32_t(0);
+    std::uint32_t now = 0;
     const Vec3 xi = load3(p.pos, i);
     const double r = p.pos(i, 3);
     for (int k = 0; k < nw; ++k) {
@@ -128,11 +147,11 @@ struct WallContactSum {
           // Outside the node box (lost, if the grid contains), or behind the surface.
           if (slot == band_solid || w.containment)
             Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
-          clear(i, k);
+          clear(i, k, was);
           continue;
         }
         if (slot == band_far) {
-          clear(i, k);  // far from this wall: no contact, and on its free side
+          clear(i, k, was);  // far from this wall: no contact, and on its free side
           continue;
         }
         const auto s = sample_band_block(cell, band_nodes.data() + std::size_t(slot) * band_block_nodes);
@@ -143,7 +162,7 @@ struct WallContactSum {
       const double overlap = r - phi;
       const double g2 = norm2(grad);
       if (overlap <= 0.0 || !(g2 > 0.0)) {
-        clear(i, k);
+        clear(i, k, was);
         continue;
       }
       const Vec3 g_lab = w.rotating ? body.rotation * grad : grad;
@@ -160,10 +179,12 @@ struct WallContactSum {
       // The overlap before this step's drift, from the approach speed: exact
       // for a plane at rest, first order in dt for a turning grid wall.
       c.overlap_before = overlap - dt * dot(c.velocity, c.normal);
-      Vec3 delta_t = load3(hist, i * nw + k);
+      const std::uint32_t bit = std::uint32_t(1) << (k & 31);
+      Vec3 delta_t = (was & bit) ? load3(hist, i * nw + k) : Vec3{0.0, 0.0, 0.0};
       const int material = static_cast<int>(p.spin(i, 3));
       const auto res = laws::contact_response(params(material * nwm + w.material), c, dt, delta_t);
       store3(hist, i * nw + k, delta_t);
+      now |= bit;
       sum.force += res.force;
       sum.torque += res.torque;
       sum.rolling += res.rolling;
@@ -172,6 +193,7 @@ struct WallContactSum {
       // the second term plus the rolling couple.
       if (w.rotating) sum.drive += dot(cross(xi - body.centre, res.force) + res.torque, body.axis);
     }
+    if (masked && now != was) touched(i) = now;
     return sum;
   }
 
@@ -209,6 +231,12 @@ void permute_wall_history(WallContacts<Space>& contacts, int walls, const Kokkos
           for (int c = 0; c < 3; ++c) next(a * walls + k, c) = old(order(a) * walls + k, c);
       });
   contacts.history = next;
+  Kokkos::View<std::uint32_t*, Space> moved("tumble::Walls::touched", contacts.touched.extent(0));
+  const auto was = contacts.touched;
+  Kokkos::parallel_for(
+      "tumble::Walls::permute_touched", Kokkos::RangePolicy<Space>(0, static_cast<int>(order.extent(0))),
+      KOKKOS_LAMBDA(int a) { moved(a) = was(order(a)); });
+  contacts.touched = moved;
 }
 
 }  // namespace tumble
