@@ -30,6 +30,37 @@ void require_time(const std::string& path, const char* name, double t) {
     throw changed(path, std::string("attribute '") + name + "' = " + std::to_string(t) + " is not a time");
 }
 
+// The checkpoint and progress of a bundle read from `path`.
+SimulationCheckpoint checkpoint_of(const std::string& path, const io::ArrayBundle& b, RunProgress& progress) {
+  SimulationCheckpoint c;
+  const std::int64_t n = b.int64_attribute("n");
+  if (n < 0 || n > std::int64_t(1) << 31)
+    throw InputError("checkpoint " + path + ": attribute 'n' = " + std::to_string(n) + " is not a particle count");
+  c.n = static_cast<int>(n);
+  for (const auto& [name, t] : b.double_arrays) c.arrays.reals[name] = NamedTable<double>{t.values, t.cols};
+  for (const auto& [name, t] : b.int32_arrays) c.arrays.int32s[name] = NamedTable<std::int32_t>{t.values, t.cols};
+  for (const auto& [name, t] : b.int64_arrays) c.arrays.int64s[name] = NamedTable<std::int64_t>{t.values, t.cols};
+  c.time = b.double_attribute("time");
+  c.step = b.int64_attribute("step");
+  c.list_builds = b.int64_attribute("list_builds");
+  progress.phase = b.string_attribute("phase");
+  progress.rotation_start = b.double_attribute("rotation_start");
+  require_time(path, "time", c.time);
+  if (c.step < 0) throw changed(path, "attribute 'step' = " + std::to_string(c.step) + " is negative");
+  if (c.list_builds < 0)
+    throw changed(path, "attribute 'list_builds' = " + std::to_string(c.list_builds) + " is negative");
+  require_time(path, "rotation_start", progress.rotation_start);
+  progress.case_text = b.string_attribute("case");
+  progress.backend = b.string_attribute("backend");
+  const auto mixing = b.string_attributes.find("mixing_csv");
+  progress.has_mixing = mixing != b.string_attributes.end();
+  progress.mixing_csv = progress.has_mixing ? mixing->second : std::string();
+  const auto drive = b.string_attributes.find("drive_csv");
+  progress.has_drive = drive != b.string_attributes.end();
+  progress.drive_csv = progress.has_drive ? drive->second : std::string();
+  return c;
+}
+
 }  // namespace
 
 void write_checkpoint(const std::string& path, const SimulationCheckpoint& c, const RunProgress& progress) {
@@ -64,33 +95,15 @@ SimulationCheckpoint read_checkpoint(const std::string& path, RunProgress& progr
   } catch (const std::exception& e) {
     throw damaged(path, e);
   }
-  SimulationCheckpoint c;
-  const std::int64_t n = b.int64_attribute("n");
-  if (n < 0 || n > std::int64_t(1) << 31)
-    throw InputError("checkpoint " + path + ": attribute 'n' = " + std::to_string(n) + " is not a particle count");
-  c.n = static_cast<int>(n);
-  for (const auto& [name, t] : b.double_arrays) c.arrays.reals[name] = NamedTable<double>{t.values, t.cols};
-  for (const auto& [name, t] : b.int32_arrays) c.arrays.int32s[name] = NamedTable<std::int32_t>{t.values, t.cols};
-  for (const auto& [name, t] : b.int64_arrays) c.arrays.int64s[name] = NamedTable<std::int64_t>{t.values, t.cols};
-  c.time = b.double_attribute("time");
-  c.step = b.int64_attribute("step");
-  c.list_builds = b.int64_attribute("list_builds");
-  progress.phase = b.string_attribute("phase");
-  progress.rotation_start = b.double_attribute("rotation_start");
-  require_time(path, "time", c.time);
-  if (c.step < 0) throw changed(path, "attribute 'step' = " + std::to_string(c.step) + " is negative");
-  if (c.list_builds < 0)
-    throw changed(path, "attribute 'list_builds' = " + std::to_string(c.list_builds) + " is negative");
-  require_time(path, "rotation_start", progress.rotation_start);
-  progress.case_text = b.string_attribute("case");
-  progress.backend = b.string_attribute("backend");
-  const auto mixing = b.string_attributes.find("mixing_csv");
-  progress.has_mixing = mixing != b.string_attributes.end();
-  progress.mixing_csv = progress.has_mixing ? mixing->second : std::string();
-  const auto drive = b.string_attributes.find("drive_csv");
-  progress.has_drive = drive != b.string_attributes.end();
-  progress.drive_csv = progress.has_drive ? drive->second : std::string();
-  return c;
+  // A readable file missing an attribute, or holding one of another type,
+  // is a damaged one too (found by tests/fuzz/checkpoint_reader_fuzz).
+  try {
+    return checkpoint_of(path, b, progress);
+  } catch (const InputError&) {
+    throw;
+  } catch (const std::runtime_error& e) {
+    throw damaged(path, e);
+  }
 }
 
 double checkpoint_time(const std::string& path) {

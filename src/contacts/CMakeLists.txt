@@ -1,1 +1,2 @@
-# sources of src/contacts are added here
+# host-only: the neighbour list as a checkpoint holds it (no Kokkos)
+target_sources(tumble_host PRIVATE saved_list.cpp)

@@ -13,6 +13,7 @@
 #include "integration/simulation.hpp"
 #include "contacts/cell_order.hpp"
 #include "integration/velocity_verlet.hpp"
+#include "particles/checkpoint_checks.hpp"
 #include "particles/particle_transfer.hpp"
 
 namespace tumble {
@@ -375,45 +376,17 @@ SimulationCheckpoint Simulation<Space>::checkpoint() const {
   return c;
 }
 
-// Everything read back is checked before it can index an array: ids a
-// permutation of 0..n-1, materials known, list rows and partners in range,
-// every array of the size the case implies. A damaged file is refused with
-// what is wrong, never run.
+// Everything read back is checked before it can index an array
+// (particles/checkpoint_checks, contacts/saved_list): ids a permutation of
+// 0..n-1, materials known, list rows and partners in range, every array of
+// the size the case implies. A damaged file is refused with what is wrong,
+// never run.
 template <class Space>
 void Simulation<Space>::restore(const SimulationCheckpoint& c) {
   const int n = c.n;
   if (n != p_.n) throw InputError("checkpoint holds " + std::to_string(n) + " particles, the case " + std::to_string(p_.n));
   try {
-    const auto rows = static_cast<std::size_t>(n);
-    const auto& ids = c.arrays.int64("id", rows, 1).values;
-    std::vector<char> seen(rows, 0);
-    for (std::size_t i = 0; i < rows; ++i) {
-      if (ids[i] < 0 || ids[i] >= n || seen[ids[i]])
-        throw std::runtime_error("id[" + std::to_string(i) + "] = " + std::to_string(ids[i]) +
-                                 " (ids must be 0.." + std::to_string(n - 1) + ", each once)");
-      seen[ids[i]] = 1;
-    }
-    const int materials = static_cast<int>(model_.particle_materials.size());
-    for (const std::int32_t m : c.arrays.int32("material", rows, 1).values)
-      if (m < 0 || m >= materials) throw std::runtime_error("material " + std::to_string(m) + " is not one of the case's");
-    c.arrays.real("wall_history", rows * walls_.count, 3);  // checked before anything is written
-    // Every real value finite (a NaN position, history or build position
-    // would run on silently wrong, or hang a cell search), and the
-    // particles' sizes and inverse masses and inertias positive.
-    for (const auto& [name, table] : c.arrays.reals)
-      for (std::size_t k = 0; k < table.values.size(); ++k)
-        if (!std::isfinite(table.values[k]))
-          throw std::runtime_error(name + "[" + std::to_string(k) + "] = " + std::to_string(table.values[k]) +
-                                   " is not finite");
-    for (const char* name : {"radius", "inv_mass", "inv_inertia"}) {
-      const auto& values = c.arrays.real(name, rows, 1).values;
-      for (std::size_t i = 0; i < rows; ++i)
-        if (!(values[i] > 0.0))
-          throw std::runtime_error(std::string(name) + "[" + std::to_string(i) + "] = " + std::to_string(values[i]) +
-                                   " (must be positive)");
-    }
-    for (const std::int32_t sp : c.arrays.int32("species", rows, 1).values)
-      if (sp < 0) throw std::runtime_error("species " + std::to_string(sp) + " is negative");
+    check_particle_arrays(c.arrays, n, static_cast<int>(model_.particle_materials.size()), walls_.count);
     upload_fields(p_, c.arrays);
     list_.restore(c.arrays, n, c.list_builds);
     wall_contacts_.restore(c.arrays, n, walls_.count);

@@ -4,6 +4,7 @@
 set(io_sources
   atomic_file.cpp
   hdf5_file.cpp
+  file_seal.cpp
   array_bundle.cpp
   xdmf.cpp
   snapshots.cpp
@@ -12,4 +13,6 @@ set(io_sources
   png_file.cpp
   provenance.cpp)
 target_sources(tumble_host PRIVATE ${io_sources})
+# zlib: the CRC-32 of file_seal (already a dependency of libhdf5).
+target_link_libraries(tumble_host PUBLIC ZLIB::ZLIB)
 tumble_host_only(${io_sources})

@@ -218,7 +218,7 @@ void write_bundle_with(const std::string& path, const BundleWriteOptions& option
                        const std::function<void(BundleWriter&)>& fill) {
   const std::string label = "bundle " + path;
   write_via_temporary(path, [&](const std::string& tmp) {
-    hdf5::File file = hdf5::File::create(tmp, label);
+    hdf5::File file = hdf5::File::create(tmp, label, /*sealed=*/true);  // read back by tumble
     BundleWriter writer(file, options);
     fill(writer);
     file.close();

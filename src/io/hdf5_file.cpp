@@ -1,6 +1,7 @@
 #include "io/hdf5_file.hpp"
 
 #include "core/error.hpp"
+#include "io/file_seal.hpp"
 #include "io/provenance.hpp"
 
 #include <filesystem>
@@ -125,17 +126,27 @@ std::size_t Shape::elements() const {
   return n;
 }
 
+long double Shape::elements_bound() const {
+  long double n = 1;
+  for (std::size_t d : dims) n *= static_cast<long double>(d);
+  return n;
+}
+
 std::string Shape::text() const {
   std::string s;
   for (std::size_t i = 0; i < dims.size(); ++i) s += (i ? "x" : "") + std::to_string(dims[i]);
   return s.empty() ? "scalar" : s;
 }
 
-File File::create(const std::string& path, const std::string& label) {
+File File::create(const std::string& path, const std::string& label, bool sealed) {
   QuietErrors quiet;
-  Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, H5P_DEFAULT, H5P_DEFAULT), H5Fclose);
+  Handle fcpl(H5Pcreate(H5P_FILE_CREATE), H5Pclose);
+  if (!fcpl.valid() || (sealed && H5Pset_userblock(fcpl.get(), seal_block_bytes) < 0))
+    throw OutputError(with_detail(label + ": cannot set up " + path));
+  Handle f(H5Fcreate(path.c_str(), H5F_ACC_TRUNC, fcpl.get(), H5P_DEFAULT), H5Fclose);
   if (!f.valid()) throw OutputError(with_detail(label + ": cannot create " + path));
   File file(std::move(f), label);
+  if (sealed) file.seal_path_ = path;
   // Every file says which build and command wrote it (io/provenance).
   const Provenance& p = provenance();
   if (!p.version.empty()) file.write_attribute("tumble_version", p.version);
@@ -148,6 +159,7 @@ File File::open_read(const std::string& path, const std::string& label) {
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))
     throw std::runtime_error(label + ": cannot open: no such file");
+  check_seal(path, label);  // a damaged sealed file never reaches libhdf5
   Handle f(H5Fopen(path.c_str(), H5F_ACC_RDONLY, H5P_DEFAULT), H5Fclose);
   if (!f.valid())
     throw std::runtime_error(with_detail(label + ": cannot open (not an HDF5 file, or damaged)"));
@@ -273,6 +285,16 @@ DatasetInfo File::dataset_info(const std::string& name) const {
   std::vector<hsize_t> dims(static_cast<std::size_t>(rank));
   H5Sget_simple_extent_dims(space.get(), dims.data(), nullptr);
   info.shape.dims.assign(dims.begin(), dims.end());
+  // A damaged shape must not become an allocation: the data cannot exceed
+  // what the file holds, times the most deflate compresses (1032:1, RFC
+  // 1951's longest match per 2 bits; 1100 here). Found by
+  // tests/fuzz/checkpoint_reader_fuzz (a dimension of 1e8 rows).
+  hsize_t file_bytes = 0;
+  if (H5Fget_filesize(file_.get(), &file_bytes) < 0) fail("cannot read the file's size");
+  const long double bytes = static_cast<long double>(info.shape.elements_bound()) * 8.0L;
+  if (bytes > 1100.0L * static_cast<long double>(file_bytes))
+    fail("dataset '" + name + "' has shape " + info.shape.text() + ", more than a file of " +
+         std::to_string(file_bytes) + " bytes can hold (damaged?)");
   return info;
 }
 
@@ -376,6 +398,7 @@ std::string File::read_string_attribute(const std::string& name) const {
 void File::close() {
   QuietErrors quiet;
   if (!file_.close()) throw std::runtime_error(label_ + ": closing the file failed (disk full?)");
+  if (!seal_path_.empty()) seal_file(seal_path_);
 }
 
 }  // namespace tumble::io::hdf5

@@ -44,6 +44,7 @@ class Handle {
 struct Shape {
   std::vector<std::size_t> dims;
   std::size_t elements() const;
+  long double elements_bound() const;  // the same product, without overflow (checks of damaged shapes)
   std::string text() const;  // "10x3"
 };
 
@@ -64,7 +65,10 @@ struct Filters {
 // every error message, e.g. "checkpoint /run/checkpoint_000100.h5".
 class File {
  public:
-  static File create(const std::string& path, const std::string& label);
+  // `sealed`: with a user block that close() fills with a whole-file
+  // checksum (io/file_seal), for files tumble reads back. open_read checks
+  // the seal of a sealed file before HDF5 parses it.
+  static File create(const std::string& path, const std::string& label, bool sealed = false);
   static File open_read(const std::string& path, const std::string& label);
 
   const std::string& label() const { return label_; }
@@ -92,7 +96,8 @@ class File {
   std::int64_t read_int64_attribute(const std::string& name) const;
   std::string read_string_attribute(const std::string& name) const;
 
-  // Flushes and closes; throws if HDF5 could not complete the file.
+  // Flushes and closes (and seals a sealed file); throws if HDF5 could not
+  // complete the file.
   void close();
 
  private:
@@ -103,6 +108,7 @@ class File {
 
   Handle file_;
   std::string label_;
+  std::string seal_path_;  // set for a sealed file: sealed by close()
 };
 
 }  // namespace tumble::io::hdf5

@@ -1,14 +1,15 @@
 #!/usr/bin/env python3
 """cli_checkpoint_fuzz: a checkpoint whose contents were changed behind
 tumble's back (by a tool, a script or a bad disk, with the HDF5 checksums
-rewritten so that they still match) is refused or runs correctly; it never
+and tumble's whole-file seal rewritten so that they still match) is refused
+or runs correctly; it never
 crashes, hangs, ends in an "internal error", or runs on with values that
 make its output meaningless.
 
 The tiny blender case is run to a quarter revolution (--stop-after); then,
 from a fixed seed, each of many mutations is applied (through h5py, which
-recomputes the Fletcher-32 checksums) to a copy of that run, and the copy
-is resumed:
+recomputes the Fletcher-32 checksums, then clitest.reseal) to a copy of
+that run, and the copy is resumed:
 
 - every dataset: one element set to a hostile value (integers: -1, n,
   2^31 - 1, -2^31, a neighbour's value; reals: NaN, +-inf, +-1e300, 0, the
@@ -98,6 +99,7 @@ for i, (kind, name, value) in enumerate(mutations):
     run = ctx.path(f"m{i:03d}")
     shutil.copytree(base, run)
     what = mutate(os.path.join(run, "checkpoint.h5"), kind, name, value)
+    T.reseal(os.path.join(run, "checkpoint.h5"))  # past the whole-file seal, to the checks behind it
     cmd = ctx.tumble_cmd(["run", T.TINY_BLENDER, "--out", run, "--resume", "--quiet", *ctx.blender_args()])
     try:
         p = subprocess.run(cmd, capture_output=True, text=True, timeout=240)

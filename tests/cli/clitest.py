@@ -218,6 +218,25 @@ def import_h5py():
     return h5py, numpy
 
 
+SEAL_MAGIC = b"tumble sealed hdf5 1\n"
+
+
+def reseal(path):
+    """Rewrites tumble's whole-file seal (src/io/file_seal.hpp: the 512-byte
+    HDF5 user block holding the CRC-32 of the rest) after h5py changed the
+    content, as a tool that knows the format would; the tests that change a
+    checkpoint on purpose call it so that the checks behind the seal are
+    reached. A file without a seal is left as it is."""
+    import zlib
+    with open(path, "r+b") as f:
+        if not f.read(512).startswith(SEAL_MAGIC):
+            return
+        rest = f.read()
+        block = SEAL_MAGIC + b"crc32 %08x\nbytes %d\n" % (zlib.crc32(rest) & 0xFFFFFFFF, 512 + len(rest))
+        f.seek(0)
+        f.write(block.ljust(512, b"\0"))
+
+
 def attr_text(value):
     return value.decode() if isinstance(value, bytes) else str(value)
 

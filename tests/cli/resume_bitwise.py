@@ -48,6 +48,7 @@ if os.environ.get("TUMBLE_CLI_MUTATE") == "drop-history":
         h = f["list_history"]
         T.check(np.count_nonzero(h[()]) > 0, "mutation: the checkpoint holds non-zero contact history to drop")
         h[...] = 0.0
+    T.reseal(os.path.join(run_b, "checkpoint.h5"))
     print("MUTATION: list_history of B's checkpoint zeroed before --resume")
 
 # Continue: the case is read back from B/case.toml (no --set needed).

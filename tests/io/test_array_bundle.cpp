@@ -9,6 +9,8 @@
 #include <hdf5.h>
 
 #include "io/array_bundle.hpp"
+#include "io/file_seal.hpp"
+#include "io/hdf5_file.hpp"
 #include "io/snapshots.hpp"
 #include "io_test_support.hpp"
 
@@ -152,7 +154,8 @@ TEST_CASE("reading a truncated checkpoint fails instead of returning partial dat
   write_bundle(path, b);
   const std::string whole = file_bytes(path);
   write_bytes(path, whole.substr(0, whole.size() / 2));
-  REQUIRE_THROWS_WITH(read_bundle(path), Contains("checkpoint " + path) && Contains("truncated file"));
+  // The seal (io/file_seal) sees the missing half before HDF5 does.
+  REQUIRE_THROWS_WITH(read_bundle(path), Contains("checkpoint " + path) && Contains("truncated"));
 }
 
 TEST_CASE("a checksummed checkpoint with a damaged byte fails to read, naming the dataset", "[io]") {
@@ -170,8 +173,61 @@ TEST_CASE("a checksummed checkpoint with a damaged byte fails to read, naming th
   REQUIRE(at != std::string::npos);
   bytes[at + 3] = static_cast<char>(bytes[at + 3] ^ 0x10);
   write_bytes(path, bytes);
+  REQUIRE_THROWS_WITH(read_bundle(path), Contains(path) && Contains("does not match its checksum"));
+  // Resealed, as a tool that rewrote the file would: the chunk's own
+  // checksum still catches the damage.
+  seal_file(path);
   REQUIRE_THROWS_WITH(read_bundle(path), Contains(path) && Contains("dataset 'velocity': read failed") &&
                                               Contains("Fletcher32"));
+}
+
+TEST_CASE("a sealed bundle with any byte changed, cut or added is refused before HDF5 reads it", "[io]") {
+  const std::string dir = fresh_directory("bundle_sealed");
+  const std::string path = dir + "/checkpoint.h5";
+  write_bundle(path, sample_bundle());
+  const std::string whole = file_bytes(path);
+  REQUIRE(whole.compare(0, 21, "tumble sealed hdf5 1\n") == 0);
+  CHECK(check_seal(path, "checkpoint") == SealState::sealed);
+  (void)read_bundle(path);
+  // Every byte of the seal itself, and every 61st byte of the rest.
+  int refused = 0, tried = 0;
+  for (std::size_t k = 0; k < whole.size(); k += (k < seal_block_bytes ? 1 : 61)) {
+    std::string bytes = whole;
+    bytes[k] = static_cast<char>(bytes[k] ^ 0x04);
+    write_bytes(path, bytes);
+    ++tried;
+    try {
+      (void)read_bundle(path);
+      // Only a flip in the seal's zero padding or in the text after its
+      // last number changes nothing the seal promises.
+      CHECK(k >= 40);
+      CHECK(k < seal_block_bytes);
+    } catch (const std::runtime_error& e) {
+      ++refused;
+      CHECK_THAT(e.what(), Contains("checkpoint " + path));
+    }
+  }
+  CHECK(refused >= tried - static_cast<int>(seal_block_bytes));
+  write_bytes(path, whole.substr(0, whole.size() - 1));
+  CHECK_THROWS_WITH(read_bundle(path), Contains("truncated or damaged"));
+  write_bytes(path, whole + "x");
+  CHECK_THROWS_WITH(read_bundle(path), Contains("truncated or damaged"));
+}
+
+TEST_CASE("an HDF5 file without a seal (an older checkpoint) is still read", "[io]") {
+  const std::string dir = fresh_directory("bundle_unsealed");
+  const std::string path = dir + "/old.h5";
+  {
+    hdf5::File f = hdf5::File::create(path, "old", /*sealed=*/false);
+    const double v[6] = {1, 2, 3, 4, 5, 6};
+    f.write_dataset("x", hdf5::Element::float64, hdf5::Shape{{2, 3}}, v);
+    f.write_attribute("time", 0.5);
+    f.close();
+  }
+  CHECK(check_seal(path, "old") == SealState::unsealed);
+  const ArrayBundle b = read_bundle(path);
+  CHECK(b.doubles("x", 2, 3) == std::vector<double>{1, 2, 3, 4, 5, 6});
+  CHECK(b.double_attribute("time") == 0.5);
 }
 
 TEST_CASE("no HDF5 object stays open after reads and writes, failed ones included", "[io]") {
