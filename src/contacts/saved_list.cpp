@@ -52,9 +52,13 @@ SavedList read_saved_list(const StateArrays& in, int n, bool half) {
   if (off[0] != 0 || off[n] != count)
     throw std::runtime_error("list_offsets run from " + std::to_string(off[0]) + " to " + std::to_string(off[n]) +
                              ", expected 0 to " + std::to_string(count) + " (the number of list_partners)");
+  // Every offset first: a row may only be walked once all offsets are known
+  // to rise to the partner count (offsets 0, 5, 3 with 3 partners would
+  // send row 0 past the end; found by tests/fuzz/checkpoint_reader_fuzz).
+  for (int i = 0; i < n; ++i)
+    if (off[i + 1] < off[i]) throw std::runtime_error("list_offsets fall at row " + std::to_string(i));
   bool has_lower = false;  // a full list, or one that must be read as one
   for (int i = 0; i < n; ++i) {
-    if (off[i + 1] < off[i]) throw std::runtime_error("list_offsets fall at row " + std::to_string(i));
     for (int e = off[i]; e < off[i + 1]; ++e) {
       if (part[e] < 0 || part[e] >= n || part[e] == i)
         throw std::runtime_error("list_partners[" + std::to_string(e) + "] = " + std::to_string(part[e]) +
