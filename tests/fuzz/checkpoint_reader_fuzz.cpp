@@ -24,8 +24,13 @@
 // allocation over the RSS limit) is a finding.
 // Built and run by scripts/run-fuzz; seeded with tests/fuzz/checkpoint_seeds
 // (tests/cli/cases/tiny_blender.toml shrunk to 40 beads: one particle
-// material, two walls, the half and the full list layout); inputs that
-// once failed are kept in tests/fuzz/checkpoint_regressions/ and run first.
+// material, two walls, the half and the full list layout; made with
+//   tumble --threads 1 run tests/cli/cases/tiny_blender.toml --out DIR
+//     --set fill.count=40 --set blender.revolutions=0.05
+//     --set fill.settle_time=0.05 --set neighbour.list=half|full
+// and DIR/checkpoint.h5 copied to half_list.h5 / full_list.h5); inputs
+// that once failed are kept in tests/fuzz/checkpoint_regressions/ and run
+// first.
 #include <unistd.h>
 
 #include <cstddef>
