@@ -119,7 +119,13 @@ void add_vessel_walls(const config::CaseConfig& c, BlenderWorld& world, std::vec
   } else {
     world.model.walls.push_back(rotating_grid_wall(grids.vessel, "vessel", wall_material, true));
   }
-  if (grids.has_baffle) world.model.walls.push_back(rotating_grid_wall(grids.baffle, "baffle", wall_material, false));
+  if (grids.has_baffle && c.blender->baffle_walls == "solids") {
+    // As for the planes: the grid still serves the filling, the free volume
+    // and the checks; the contacts come from the exact solids.
+    for (WallInput& w : baffle_solid_walls(c.blender->baffle, wall_material)) world.model.walls.push_back(std::move(w));
+  } else if (grids.has_baffle) {
+    world.model.walls.push_back(rotating_grid_wall(grids.baffle, "baffle", wall_material, false));
+  }
   log.push_back("geometry: free volume " + std::to_string(world.free_volume * 1e3) + " L from the grid (closed form " +
                 std::to_string(world.closed_form_volume * 1e3) + " L), spacing " +
                 std::to_string(world.grid_spacing * 1e3) + " mm");
@@ -313,6 +319,42 @@ WallInput rotating_plane_wall(const geometry::FacePlane& f, const std::string& n
   w.spec.point = Vec3{f.point.x(), f.point.y(), f.point.z()};
   w.spec.normal = Vec3{f.normal.x(), f.normal.y(), f.normal.z()};
   return w;
+}
+
+std::vector<WallInput> baffle_solid_walls(const geometry::BaffleParams& b, int material) {
+  auto vec = [](const Eigen::Vector3d& v) { return Vec3{v.x(), v.y(), v.z()}; };
+  const Eigen::Vector3d axis = b.shaft_axis.normalized();
+  const std::vector<Eigen::Vector3d> dirs = geometry::blade_directions(b);
+  std::vector<WallInput> walls;
+  auto solid = [&](std::string name, WallKind kind) {
+    WallInput w;
+    w.name = std::move(name);
+    w.spec.kind = kind;
+    w.spec.material = material;
+    w.spec.rotating = true;
+    w.spec.containment = false;
+    return w;
+  };
+  // Each blade a plate from the shaft axis out to blade_width (its inner
+  // part buried in the shaft, as in geometry::make_baffle).
+  for (std::size_t k = 0; k < dirs.size(); ++k) {
+    WallInput w = solid("baffle blade " + std::to_string(k), WallKind::box);
+    w.spec.point = vec(b.shaft_centre + b.blade_offset * axis + 0.5 * b.blade_width * dirs[k]);
+    w.spec.normal = vec(axis);
+    w.spec.side = vec(dirs[k]);
+    w.spec.half[0] = 0.5 * b.blade_length;
+    w.spec.half[1] = 0.5 * b.blade_width;
+    w.spec.half[2] = 0.5 * b.blade_thickness;
+    walls.push_back(w);
+  }
+  WallInput shaft = solid("baffle shaft", WallKind::cylinder);
+  shaft.spec.point = vec(b.shaft_centre);
+  shaft.spec.normal = vec(axis);
+  shaft.spec.side = vec(dirs.empty() ? axis.unitOrthogonal() : dirs[0]);
+  shaft.spec.half[0] = 0.5 * b.shaft_diameter;
+  shaft.spec.half[1] = 0.5 * b.shaft_length;
+  walls.push_back(shaft);
+  return walls;
 }
 
 WallInput rotating_grid_wall(const geometry::SdfGrid& g, const char* name, int material, bool containment) {

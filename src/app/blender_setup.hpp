@@ -43,6 +43,10 @@ WallInput rotating_grid_wall(const geometry::SdfGrid& g, const char* name, int m
 // A plane wall that turns with the body: one face of the vessel cavity
 // (body frame), containing (behind it is outside the vessel).
 WallInput rotating_plane_wall(const geometry::FacePlane& f, const std::string& name, int material);
+// The baffle as exact solids turning with the body (`[baffle] walls =
+// "solids"`): one box wall per blade and a cylinder wall for the shaft,
+// so that a particle in a blade/shaft junction feels both surfaces.
+std::vector<WallInput> baffle_solid_walls(const geometry::BaffleParams& b, int material);
 
 // Only the geometry (for `tumble geometry` and for tests).
 struct VesselGrids {

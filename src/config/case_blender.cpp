@@ -58,6 +58,7 @@ void read_baffle(const Section& root, BlenderConfig& bc, const Section& blender)
     p.shaft_centre.z() = s->number("shaft_height", p.shaft_centre.z(),
                                    Range::open(-bc.tote.hopper_height, bc.tote.bin_height));
     p.phase_deg = s->number("phase_deg", p.phase_deg);
+    bc.baffle_walls = s->choice("walls", bc.baffle_walls, {"grid", "solids"});
   }
   // A disabled baffle's keys are still read (and range-checked) so that
   // switching it on later cannot reveal a typo.

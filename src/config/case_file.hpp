@@ -80,6 +80,11 @@ struct BlenderConfig {
   std::string vessel_walls = "grid";
 
   bool baffle_enabled = true;               // [baffle] enabled
+  // How the baffle touches the particles: "grid" (one signed-distance grid:
+  // one contact, with the nearest surface) or "solids" (each blade a box
+  // and the shaft a cylinder, exact: a particle in the junction of a blade
+  // and the shaft, or between two blades, feels every surface it touches).
+  std::string baffle_walls = "grid";
   geometry::BaffleParams baffle;            // defaults: default_baffle_for(tote); validated with validate_fits
 
   double grid_spacing = 0;                  // [grid] spacing, m; 0 -> half the smallest particle radius

@@ -32,6 +32,7 @@
 #include "laws/hertz_mindlin.hpp"
 #include "particles/particle_state.hpp"
 #include "particles/state_arrays.hpp"
+#include "walls/solid_walls.hpp"
 #include "walls/walls.hpp"
 
 namespace tumble {
@@ -140,6 +141,19 @@ struct WallContactSum {
       if (w.kind == WallKind::plane) {
         phi = dot(xb - w.point, w.normal);
         grad = w.normal;
+      } else if (w.kind == WallKind::box || w.kind == WallKind::cylinder) {
+        // Cheap rejection first: farther from the centre than the solid's
+        // half diagonal plus the radius cannot touch it.
+        const double reach = norm(Vec3{w.half[0], w.half[1], w.half[2]}) + r;
+        if (norm2(xb - w.point) > reach * reach) {
+          clear(i, k, was);
+          continue;
+        }
+        const SolidDistance s = w.kind == WallKind::box
+                                    ? box_distance(xb, w.point, w.normal, w.side, w.half)
+                                    : cylinder_distance(xb, w.point, w.normal, w.side, w.half[0], w.half[1]);
+        phi = s.phi;
+        grad = s.gradient;
       } else {
         const geometry::GridCell cell = geometry::locate_cell(w.grid, xb);
         const int slot = cell.inside ? band_slot(w.slot_offset + band_block_of(w.blocks, cell)) : band_far;

@@ -6,15 +6,19 @@
 
 namespace tumble {
 
-enum class WallKind : int { plane = 0, grid = 1 };
+// box and cylinder: exact solids (walls/solid_walls.hpp), a blade and the
+// shaft of the baffle as walls of their own.
+enum class WallKind : int { plane = 0, grid = 1, box = 2, cylinder = 3 };
 
 struct WallSpec {
   WallKind kind = WallKind::plane;
   int material = 0;         // index into the wall-material table
   bool rotating = false;    // moves with the blender body
   bool containment = false; // particles must stay inside: leaving its grid = lost
-  Vec3 point{0, 0, 0};      // plane: a point on it
-  Vec3 normal{0, 0, 1};     // plane: unit normal into the free side
+  Vec3 point{0, 0, 0};      // plane: a point on it; box, cylinder: the centre
+  Vec3 normal{0, 0, 1};     // plane: unit normal into the free side; box: first axis; cylinder: axis
+  Vec3 side{1, 0, 0};       // box: second axis; cylinder: a unit vector perpendicular to the axis
+  double half[3] = {0, 0, 0};  // box: half extents along normal, side, normal x side; cylinder: radius, half length
   geometry::GridShape grid{};  // grid: node layout (body frame)
   int blocks[3] = {0, 0, 0};  // grid: band blocks per axis (walls/grid_band.hpp)
   long slot_offset = 0;     // grid: first block slot in the concatenated slot array

@@ -20,6 +20,7 @@
 #include "geometry/grid_sampling.hpp"
 #include "integration/device_info.hpp"
 #include "integration/engine.hpp"
+#include "support/tote_world.hpp"
 
 using namespace tumble;
 
@@ -77,6 +78,54 @@ TEST_CASE("a rotating blender loses no particle and lets none into the baffle", 
           REQUIRE((!sb.inside || sb.phi > 0.0));
         }
       }
+    }
+  }
+}
+
+// The same with the vessel as its exact face planes and the baffle as exact
+// solids (`vessel_walls = "planes"`, `[baffle] walls = "solids"`): 16
+// walls; after one revolution every centre is in the free volume by the
+// exact distances of the host geometry (tests/support: exact_clearance),
+// at least half a radius from the vessel and the baffle: the largest
+// overlap of a Hertz impact, (15 m v^2 / (16 Y* sqrt(R)))^(2/5), is 0.73 mm
+// for these soft 10 mm beads at 1 m/s (about the speed of the avalanche at
+// 60 rpm); 2.5 mm would need about 20 m/s.
+TEST_CASE("with the vessel as planes and the baffle as solids a rotating blender holds its particles", "[blender]") {
+  const std::string backend = GENERATE(from_range(tumble::enabled_backends()));
+  INFO("backend " << backend);
+  std::string text = small_case_text(true);
+  text += "\n";
+  const auto at = text.find("[baffle]");
+  REQUIRE(at != std::string::npos);
+  text.insert(at + 9, "walls = \"solids\"\n");
+  const auto b = text.find("[blender]");
+  REQUIRE(b != std::string::npos);
+  text.insert(b + 10, "vessel_walls = \"planes\"\n");
+  config::CaseConfig c = config::read_case_text(text, "tote_small(test)", {});
+  c.blender->grid_cache = std::string(TUMBLE_TEST_TMP) + "/grid-cache";
+  std::vector<std::string> log;
+  app::BlenderWorld world = app::make_blender_world(c, log);
+  REQUIRE(world.model.walls.size() == 16);
+  CHECK(world.model.walls[10].name == "baffle blade 0");
+  CHECK(world.model.walls[15].name == "baffle shaft");
+  const std::unique_ptr<Engine> sim = make_engine(backend, world.model);
+  sim->run_steps(static_cast<long>(0.3 / sim->dt()));  // settle
+  RotationSchedule r = world.model.rotation;
+  r.enabled = true;
+  r.start_time = sim->time();
+  sim->set_rotation(r);
+  for (int k = 1; r.angle_at(sim->time()) < 2 * M_PI; ++k) {
+    sim->run_steps(static_cast<long>(world.revolution_time / 8 / sim->dt()) + 1);
+    INFO("output step " << k);
+    REQUIRE_NOTHROW(sim->check_health());
+    const HostParticles h = sim->download();
+    const auto body = app::to_body_frame(h.x, sim->body_motion().rotation, world.model.rotation.centre);
+    std::vector<Vec3> points;
+    for (int i = 0; i < h.n; ++i) points.push_back(Vec3{body[i][0], body[i][1], body[i][2]});
+    const auto clear = test::exact_clearance(points, true);
+    for (int i = 0; i < h.n; ++i) {
+      REQUIRE(clear[i].vessel > 0.5 * h.radius[i]);
+      REQUIRE(clear[i].baffle > 0.5 * h.radius[i]);
     }
   }
 }

@@ -11,6 +11,7 @@
 
 #include "geometry/baffle.hpp"
 #include "geometry/sdf_grid.hpp"
+#include "geometry/solid.hpp"
 #include "geometry/tote_blender.hpp"
 #include "laws/restitution.hpp"
 #include "laws/time_step.hpp"
@@ -111,6 +112,31 @@ std::vector<Clearance> exact_clearance(const std::vector<Vec3>& body_points, boo
 }  // namespace tumble::test
 
 namespace tumble::test {
+
+geometry::BaffleParams baffle_with(int blades) {
+  geometry::BaffleParams p = geometry::default_baffle_for(tote);
+  p.n_blades = blades;
+  return p;
+}
+
+std::vector<WallInput> baffle_solid_walls(int blades) { return app::baffle_solid_walls(baffle_with(blades), 0); }
+
+std::vector<PartDistance> baffle_part_distances(Vec3 x, int blades) {
+  const geometry::BaffleParams p = baffle_with(blades);
+  const Eigen::Vector3d a = p.shaft_axis.normalized();
+  std::vector<geometry::SolidPtr> parts;
+  for (const Eigen::Vector3d& dir : geometry::blade_directions(p))
+    parts.push_back(geometry::make_plate(p.shaft_centre + p.blade_offset * a + 0.5 * p.blade_width * dir, a.cross(dir),
+                                         a, 0.5 * p.blade_length, 0.5 * p.blade_width, p.blade_thickness));
+  parts.push_back(geometry::make_cylinder(p.shaft_centre, a, 0.5 * p.shaft_diameter, p.shaft_length));
+  const Eigen::Vector3d e(x.x, x.y, x.z);
+  std::vector<PartDistance> out;
+  for (const auto& part : parts) {
+    const Eigen::Vector3d g = geometry::numerical_gradient(*part, e, 1e-7).normalized();
+    out.push_back({part->distance(e), Vec3{g.x(), g.y(), g.z()}});
+  }
+  return out;
+}
 
 std::vector<WallInput> tote_plane_walls() {
   std::vector<WallInput> walls;

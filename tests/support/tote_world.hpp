@@ -41,6 +41,20 @@ namespace tumble::test {
 // them (app's rotating_plane_wall), material 0.
 std::vector<WallInput> tote_plane_walls();
 
+// The default baffle (in the default tote) with the given number of blades
+// as `[baffle] walls = "solids"` builds it (app's baffle_solid_walls): a box
+// wall per blade, then the shaft's cylinder, material 0.
+std::vector<WallInput> baffle_solid_walls(int blades = 5);
+// The exact distance from x (body frame) to each part of the default
+// baffle and the part's outward unit normal there, from the host geometry
+// (geometry::make_plate / make_cylinder, as make_baffle builds them, and a
+// central difference of their distances): blades first, then the shaft.
+struct PartDistance {
+  double distance;
+  Vec3 normal;
+};
+std::vector<PartDistance> baffle_part_distances(Vec3 x, int blades = 5);
+
 // The default tote's half width, bin height and hopper height (m).
 struct ToteSize {
   double half_width, bin_height, hopper_height, outlet_half_width;
