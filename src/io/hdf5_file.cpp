@@ -288,10 +288,11 @@ DatasetInfo File::dataset_info(const std::string& name) const {
   // A damaged shape must not become an allocation: the data cannot exceed
   // what the file holds, times the most deflate compresses (1032:1, RFC
   // 1951's longest match per 2 bits; 1100 here). Found by
-  // tests/fuzz/checkpoint_reader_fuzz (a dimension of 1e8 rows).
+  // tests/fuzz/checkpoint_reader_fuzz (a dimension of 2^40 rows).
   hsize_t file_bytes = 0;
   if (H5Fget_filesize(file_.get(), &file_bytes) < 0) fail("cannot read the file's size");
-  const long double bytes = static_cast<long double>(info.shape.elements_bound()) * 8.0L;
+  const long double element_bytes = info.element == Element::int32 ? 4.0L : 8.0L;
+  const long double bytes = info.shape.elements_bound() * element_bytes;
   if (bytes > 1100.0L * static_cast<long double>(file_bytes))
     fail("dataset '" + name + "' has shape " + info.shape.text() + ", more than a file of " +
          std::to_string(file_bytes) + " bytes can hold (damaged?)");

@@ -8,6 +8,7 @@
 
 #include "geometry/grid_cache.hpp"
 #include "geometry_fixtures.hpp"
+#include "io/file_seal.hpp"
 
 using Catch::Matchers::Contains;
 using namespace tumble::geometry;
@@ -126,8 +127,14 @@ TEST_CASE("a corrupted, truncated or foreign cache file is rebuilt, never used",
 
   const std::string label = "grid cache " + path;
 
-  overwrite_middle(path);  // inside the data: caught by the Fletcher-32 checksum
+  overwrite_middle(path);  // inside the data: caught by the whole-file seal (io/file_seal)
   CachedGrid again = load_or_build_cached(dir, text, spacing, build);
+  CHECK(again.built);
+  CHECK_THAT(again.rejected, Contains(label) && Contains("does not match its checksum"));
+  CHECK(identical(again.grid, reference));
+  overwrite_middle(path);  // and resealed, as a tool would: by the Fletcher-32 checksum of the chunk
+  tumble::io::seal_file(path);
+  again = load_or_build_cached(dir, text, spacing, build);
   CHECK(again.built);
   CHECK_THAT(again.rejected, Contains(label) && Contains("Fletcher32"));
   CHECK(identical(again.grid, reference));
@@ -138,7 +145,7 @@ TEST_CASE("a corrupted, truncated or foreign cache file is rebuilt, never used",
   std::filesystem::resize_file(path, std::filesystem::file_size(path) / 3);
   again = load_or_build_cached(dir, text, spacing, build);
   CHECK(again.built);
-  CHECK_THAT(again.rejected, Contains(label + ": cannot open"));
+  CHECK_THAT(again.rejected, Contains(label) && Contains("truncated or damaged"));
   CHECK(identical(again.grid, reference));
 
   // Same file name, other parameters inside (as after a hash collision).
@@ -152,7 +159,7 @@ TEST_CASE("a corrupted, truncated or foreign cache file is rebuilt, never used",
   again = load_or_build_cached(dir, text, spacing, build);
   CHECK(again.built);
   CHECK_THAT(again.rejected, Contains(label + ": cannot open (not an HDF5 file"));
-  CHECK(calls == 5);
+  CHECK(calls == 6);
 }
 
 TEST_CASE("a grid cache file of an older format is rebuilt, and read_grid_file says why", "[geometry]") {
