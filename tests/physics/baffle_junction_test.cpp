@@ -35,13 +35,7 @@ double hertz(double overlap) {
 
 template <class Space>
 Vec3 force_on(const std::vector<WallInput>& walls, Vec3 x) {
-  Model model = test::one_material_model(test::soft_glass(), 0.3);
-  model.walls = walls;
-  model.gravity = {0, 0, 0};
-  model.dt = 1e-5;
-  model.skin = 0.2 * r;
-  model.particles = {test::sphere(x, {0, 0, 0}, r)};
-  Simulation<Space> sim(model);  // forces evaluated at construction
+  Simulation<Space> sim(test::still_sphere_model(walls, x, r, 1e-5));  // forces evaluated at construction
   const HostParticles h = sim.download();
   return {h.force[0], h.force[1], h.force[2]};
 }

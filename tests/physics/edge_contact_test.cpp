@@ -54,19 +54,9 @@ Vec3 closed_form_force(Vec3 x) {
   return f;
 }
 
-Model still_sphere_model(const std::vector<WallInput>& walls, Vec3 x) {
-  Model model = test::one_material_model(test::soft_glass(), 0.3);
-  model.walls = walls;
-  model.gravity = {0, 0, 0};
-  model.dt = 2e-5;
-  model.skin = 0.2 * r;
-  model.particles = {test::sphere(x, {0, 0, 0}, r)};
-  return model;
-}
-
 template <class Space>
 Vec3 force_on(const std::vector<WallInput>& walls, Vec3 x) {
-  Simulation<Space> sim(still_sphere_model(walls, x));  // forces evaluated at construction
+  Simulation<Space> sim(test::still_sphere_model(walls, x, r, 2e-5));  // forces evaluated at construction
   const HostParticles h = sim.download();
   return {h.force[0], h.force[1], h.force[2]};
 }

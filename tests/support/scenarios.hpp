@@ -60,6 +60,20 @@ inline Model one_material_model(const laws::Material& m, double mu) {
   return model;
 }
 
+// One soft-glass sphere of radius r at rest at x among the given walls,
+// no gravity (one_material_model, mu 0.3): the model of the tests that
+// compare the force of a sphere pressed into edges, corners and junctions
+// with the summed Hertz forces (edge_contact_test, baffle_junction_test).
+inline Model still_sphere_model(const std::vector<WallInput>& walls, Vec3 x, double r, double dt) {
+  Model model = one_material_model(soft_glass(), 0.3);
+  model.walls = walls;
+  model.gravity = {0, 0, 0};
+  model.dt = dt;
+  model.skin = 0.2 * r;
+  model.particles = {sphere(x, {0, 0, 0}, r)};
+  return model;
+}
+
 inline WallInput plane(Vec3 point, Vec3 normal, const char* name = "plane") {
   WallInput w;
   w.spec.kind = WallKind::plane;
