@@ -345,6 +345,8 @@ std::vector<WallInput> baffle_solid_walls(const geometry::BaffleParams& b, int m
     w.spec.half[0] = 0.5 * b.blade_length;
     w.spec.half[1] = 0.5 * b.blade_width;
     w.spec.half[2] = 0.5 * b.blade_thickness;
+    w.spec.reach = std::sqrt(w.spec.half[0] * w.spec.half[0] + w.spec.half[1] * w.spec.half[1] +
+                             w.spec.half[2] * w.spec.half[2]);  // the half diagonal
     walls.push_back(w);
   }
   WallInput shaft = solid("baffle shaft", WallKind::cylinder);
@@ -353,6 +355,7 @@ std::vector<WallInput> baffle_solid_walls(const geometry::BaffleParams& b, int m
   shaft.spec.side = vec(dirs.empty() ? axis.unitOrthogonal() : dirs[0]);
   shaft.spec.half[0] = 0.5 * b.shaft_diameter;
   shaft.spec.half[1] = 0.5 * b.shaft_length;
+  shaft.spec.reach = std::hypot(shaft.spec.half[0], shaft.spec.half[1]);  // to a rim of an end cap
   walls.push_back(shaft);
   return walls;
 }

@@ -143,8 +143,8 @@ struct WallContactSum {
         grad = w.normal;
       } else if (w.kind == WallKind::box || w.kind == WallKind::cylinder) {
         // Cheap rejection first: farther from the centre than the solid's
-        // half diagonal plus the radius cannot touch it.
-        const double reach = norm(Vec3{w.half[0], w.half[1], w.half[2]}) + r;
+        // reach plus the radius cannot touch it.
+        const double reach = w.reach + r;
         if (norm2(xb - w.point) > reach * reach) {
           clear(i, k, was);
           continue;

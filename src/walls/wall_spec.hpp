@@ -19,6 +19,7 @@ struct WallSpec {
   Vec3 normal{0, 0, 1};     // plane: unit normal into the free side; box: first axis; cylinder: axis
   Vec3 side{1, 0, 0};       // box: second axis; cylinder: a unit vector perpendicular to the axis
   double half[3] = {0, 0, 0};  // box: half extents along normal, side, normal x side; cylinder: radius, half length
+  double reach = 0;         // box, cylinder: the largest distance from the centre to the solid (set with half)
   geometry::GridShape grid{};  // grid: node layout (body frame)
   int blocks[3] = {0, 0, 0};  // grid: band blocks per axis (walls/grid_band.hpp)
   long slot_offset = 0;     // grid: first block slot in the concatenated slot array

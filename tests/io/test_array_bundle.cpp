@@ -189,7 +189,11 @@ TEST_CASE("a sealed bundle with any byte changed, cut or added is refused before
   REQUIRE(whole.compare(0, 21, "tumble sealed hdf5 1\n") == 0);
   CHECK(check_seal(path, "checkpoint") == SealState::sealed);
   (void)read_bundle(path);
-  // Every byte of the seal itself, and every 61st byte of the rest.
+  // Every byte of the seal itself, and every 61st byte of the rest. The
+  // seal's text ends with the newline after its length; only the zero
+  // padding after it promises nothing.
+  const std::size_t text_end = whole.find('\n', whole.find("bytes ")) + 1;
+  REQUIRE(text_end < seal_block_bytes);
   int refused = 0, tried = 0;
   for (std::size_t k = 0; k < whole.size(); k += (k < seal_block_bytes ? 1 : 61)) {
     std::string bytes = whole;
@@ -198,16 +202,15 @@ TEST_CASE("a sealed bundle with any byte changed, cut or added is refused before
     ++tried;
     try {
       (void)read_bundle(path);
-      // Only a flip in the seal's zero padding or in the text after its
-      // last number changes nothing the seal promises.
-      CHECK(k >= 40);
+      // Only a flip in the seal's zero padding changes nothing it promises.
+      CHECK(k >= text_end);
       CHECK(k < seal_block_bytes);
     } catch (const std::runtime_error& e) {
       ++refused;
       CHECK_THAT(e.what(), Contains("checkpoint " + path));
     }
   }
-  CHECK(refused >= tried - static_cast<int>(seal_block_bytes));
+  CHECK(refused == tried - static_cast<int>(seal_block_bytes - text_end));
   write_bytes(path, whole.substr(0, whole.size() - 1));
   CHECK_THROWS_WITH(read_bundle(path), Contains("truncated or damaged"));
   write_bytes(path, whole + "x");
