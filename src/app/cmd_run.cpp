@@ -99,6 +99,7 @@ int run_case(const RunOptions& o, const std::string& backend) {
   if (o.resume) run.config = case_to_resume(o, c, dir, extended);
   if (c.blender) run.world = make_blender_world(c, run.log);
   else run.explicit_model = config::build_explicit_model(c);
+  for (const std::string& w : c.warnings) std::cerr << "warning: " << w << "\n";
   if (const std::string w = config::case_time_step_warning(c); !w.empty()) std::cerr << "warning: " << w << "\n";
   if (interrupted()) throw RunAborted("interrupted during the set-up; nothing was written");
   const RunPaths paths = prepare_run_directory(dir, o.resume);

@@ -154,8 +154,13 @@ struct CaseConfig {
   std::vector<long long> trajectory_ids;    // particle ids (from 0) whose trajectory is written
   double trajectory_interval = 0;           // s; 0 -> every step
   bool write_final_state = true;
+  bool write_contacts = false;              // contacts.csv: every contact at each trajectory time
 
   std::optional<BlenderConfig> blender;     // [blender] present -> blender case
+
+  // What the reader accepted but the user should hear about ("file:line:
+  // [table] key: ..."); `tumble run` prints them to stderr.
+  std::vector<std::string> warnings;
 
   bool is_blender() const { return blender.has_value(); }
   int material_index(const std::string& name) const;  // -1 if unknown

@@ -52,7 +52,15 @@ void read_output(const Section& root, CaseConfig& c) {
   c.trajectory_ids = o->integers("trajectory_ids", 0, max_id).value_or(std::vector<long long>{});
   c.trajectory_interval = o->number("trajectory_interval", c.trajectory_interval, Range::at_least(0));
   c.write_final_state = o->boolean("write_final_state", c.write_final_state);
+  c.write_contacts = o->boolean("contacts", c.write_contacts);
   if (c.is_blender()) {
+    // A blender run writes snapshots, not these tables. Said, not silently
+    // ignored; a warning rather than an error, since older blender cases
+    // (and the documentation's example until 2026-12-17) set write_final_state.
+    for (const char* k : {"trajectory_ids", "trajectory_interval", "write_final_state", "contacts"})
+      if (o->has(k))
+        c.warnings.push_back(o->where(k) + ": ignored: it belongs to an explicit case (a blender run writes "
+                             "snapshots, [output] snapshot_interval)");
     c.blender->snapshot_interval = o->number("snapshot_interval", c.blender->snapshot_interval, Range::above(0));
     c.blender->checkpoint_interval =
         o->number("checkpoint_interval", c.blender->checkpoint_interval, Range::above(0));

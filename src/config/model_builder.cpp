@@ -120,6 +120,8 @@ Model build_explicit_model(const CaseConfig& c) {
   Model m = common_model(c);
   m.particles = c.particles;
   m.walls = c.walls;
+  // The trajectory's overlap column and contacts.csv come from the log.
+  m.record_contacts = c.write_contacts || !c.trajectory_ids.empty();
   double r_max = 0.0;
   for (const auto& p : c.particles) r_max = std::max(r_max, p.radius);
   m.skin = c.skin > 0.0 ? c.skin : 0.2 * r_max;

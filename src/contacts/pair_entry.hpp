@@ -8,6 +8,7 @@
 #include <cmath>
 #include <type_traits>
 
+#include "contacts/contact_log.hpp"
 #include "contacts/neighbour_list.hpp"
 #include "laws/hertz_mindlin.hpp"
 #include "particles/particle_state.hpp"
@@ -47,16 +48,19 @@ KOKKOS_INLINE_FUNCTION void pair_geometry(const PartnerRecord& self, const Partn
 // Evaluates list entry e (particle `self` with partner j, loaded into
 // `other`) and updates its history; false when the pair does not touch (the
 // history is then dropped, and j's velocity and spin are never read).
-template <class Space, class Hist, class Params>
+// Row e of `log` (contacts/contact_log.hpp) records it when logging is on.
+template <class Space, class Hist, class Params, class Log>
 KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const PartnerRecord& self, int j,
-                                           const Hist& hist, const Params& params, int materials, int e, double dt,
-                                           PartnerRecord& other, laws::ContactGeometry& g, laws::ContactResponse& r) {
+                                           const Hist& hist, const Log& log, const Params& params, int materials,
+                                           int e, double dt, PartnerRecord& other, laws::ContactGeometry& g,
+                                           laws::ContactResponse& r) {
   load_position(p, j, other);
   const Vec3 d = other.x - self.x;
   const double sum = self.radius + other.radius;
   const double dist2 = norm2(d);
   if (dist2 >= sum * sum) {
     hist(e, 0) = hist(e, 1) = hist(e, 2) = 0.0;
+    log_no_contact(log, e);
     return false;
   }
   load_motion(p, j, other);
@@ -64,6 +68,7 @@ KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const 
   Vec3 delta_t = load3(hist, e);
   r = laws::contact_response(params(self.material * materials + other.material), g, dt, delta_t);
   store3(hist, e, delta_t);
+  log_contact(log, e, g, r);
   return true;
 }
 
@@ -81,6 +86,7 @@ struct PairEntries {
   // results (contacts/neighbour_list.hpp).
   Kokkos::View<int*, Space> partner_off, partner_entry;
   typename NeighbourList<Space>::Results results;
+  ContactLogView<Space> log;  // per-entry results of this evaluation; empty: not kept
 };
 
 // The team policy of the GPU kernels that share a particle's list row among

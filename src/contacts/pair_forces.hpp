@@ -35,7 +35,7 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
           PartnerRecord other;
           laws::ContactGeometry g;
           laws::ContactResponse r;
-          if (!evaluate_entry(p, self, e.part(k), e.hist, e.params, e.nm, k, dt, other, g, r)) continue;
+          if (!evaluate_entry(p, self, e.part(k), e.hist, e.log, e.params, e.nm, k, dt, other, g, r)) continue;
           f += r.force;
           t += r.torque;
           roll += r.rolling;
@@ -72,7 +72,7 @@ void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const Pai
               PartnerRecord other;
               laws::ContactGeometry g;
               laws::ContactResponse r;
-              if (!evaluate_entry(p, self, e.part(k), e.hist, e.params, e.nm, k, dt, other, g, r)) return;
+              if (!evaluate_entry(p, self, e.part(k), e.hist, e.log, e.params, e.nm, k, dt, other, g, r)) return;
               sum.force += r.force;
               sum.torque += r.torque;
               sum.rolling += r.rolling;
@@ -107,7 +107,7 @@ void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Spac
           PartnerRecord other;
           laws::ContactGeometry g;
           laws::ContactResponse r;
-          if (!evaluate_entry(p, self, j, e.hist, e.params, e.nm, k, dt, other, g, r)) continue;
+          if (!evaluate_entry(p, self, j, e.hist, e.log, e.params, e.nm, k, dt, other, g, r)) continue;
           const laws::PairParams& pp = e.params(self.material * e.nm + other.material);
           f += r.force;
           t += r.torque;
@@ -137,12 +137,13 @@ void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Spac
 template <class Space>
 void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<Space>& list,
                             const PairTable<Space>& table, const WallSet<Space>& walls, WallContacts<Space>& wall_contacts,
-                            const BodyMotion& body, Vec3 gravity, double dt, Accumulation mode, int lanes) {
-  const WallContactSum<Space> walls_of(p, walls, wall_contacts, body, dt);
+                            const BodyMotion& body, Vec3 gravity, double dt, Accumulation mode, int lanes,
+                            const ContactLog<Space>& log = {}) {
+  const WallContactSum<Space> walls_of(p, walls, wall_contacts, body, dt, log.walls);
   const PairEntries<Space> entries{list.stale,        list.offsets,         list.partners,
                                    list.history,      table.params,         table.materials,
                                    lanes,             list.partner_offsets, list.partner_entries,
-                                   list.results};
+                                   list.results,      log.pairs};
   if (mode == Accumulation::deterministic && list.half)
     contact_forces_half(p, entries, walls_of, gravity, dt);
   else if (mode == Accumulation::deterministic && lanes > 1)

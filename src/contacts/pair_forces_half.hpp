@@ -33,7 +33,7 @@ KOKKOS_INLINE_FUNCTION void pair_result(const ParticleState<Space>& p, const Pai
   laws::ContactGeometry g;
   laws::ContactResponse r;
   const auto& out = en.results;
-  if (!evaluate_entry(p, self, en.part(e), en.hist, en.params, en.nm, e, dt, other, g, r)) {
+  if (!evaluate_entry(p, self, en.part(e), en.hist, en.log, en.params, en.nm, e, dt, other, g, r)) {
     for (int k = 0; k < 7; ++k) out(e, k) = 0.0;
     return;
   }

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "integration/checkpoint_data.hpp"
+#include "integration/contact_record.hpp"
 #include "integration/run_figures.hpp"
 #include "model/model.hpp"
 #include "model/rotation_schedule.hpp"
@@ -45,6 +46,9 @@ class Engine {
   virtual void rebuild_now(bool reorder) = 0;
   virtual void scale_velocities(double factor) = 0;
 
+  // Every contact of the last force evaluation (Simulation::contacts); only
+  // for a model with record_contacts, else std::logic_error.
+  virtual std::vector<ContactRecord> contacts() const = 0;
   virtual double kinetic_energy() const = 0;  // J
   virtual double max_overlap() const = 0;     // m
   virtual double drive_torque() const = 0;    // N m about the rotation axis (Simulation::drive_torque)

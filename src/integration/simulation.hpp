@@ -11,9 +11,11 @@
 #include <vector>
 
 #include "contacts/cell_grid.hpp"
+#include "contacts/contact_log.hpp"
 #include "contacts/neighbour_list.hpp"
 #include "contacts/pair_forces.hpp"
 #include "integration/checkpoint_data.hpp"
+#include "integration/contact_record.hpp"
 #include "integration/run_figures.hpp"
 #include "model/model.hpp"
 #include "particles/particle_state.hpp"
@@ -79,6 +81,12 @@ class Simulation {
   // brute-force search).
   std::vector<std::array<std::int64_t, 2>> neighbour_pairs() const;
 
+  // Every contact of the last force evaluation, each pair once (lower id
+  // first), then the wall contacts, sorted by id; only when the model keeps
+  // them (Model::record_contacts), else std::logic_error. Empty right after
+  // a restore or a forced rebuild, until the next step.
+  std::vector<ContactRecord> contacts() const;
+
   double kinetic_energy() const;
   double max_overlap() const;
   // The torque (N m, about the rotation axis, positive along it) the drive
@@ -101,6 +109,7 @@ class Simulation {
   PairTable<Space> pairs_;
   WallSet<Space> walls_;
   WallContacts<Space> wall_contacts_;
+  ContactLog<Space> log_;  // kept only when model_.record_contacts
   StepCounters counters_;
   PhaseTimes phase_times_;
   bool timing_ = false;

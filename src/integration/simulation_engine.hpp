@@ -36,6 +36,7 @@ class SimulationEngine final : public Engine {
   void rebuild_now(bool reorder) override { sim_.rebuild_now(reorder); }
   void scale_velocities(double factor) override { sim_.scale_velocities(factor); }
 
+  std::vector<ContactRecord> contacts() const override { return sim_.contacts(); }
   double kinetic_energy() const override { return sim_.kinetic_energy(); }
   double max_overlap() const override { return sim_.max_overlap(); }
   double drive_torque() const override { return sim_.drive_torque(); }

@@ -209,6 +209,7 @@ void Simulation<Space>::rebuild(bool reorder) {
     ++counters_.reorders;
   }
   list_.build(p_, grid_);
+  log_.valid = false;  // its rows follow the old list and order until the next force evaluation
   ++counters_.list_builds;
   last_list_steps_ = steps_since_build_;
   steps_since_build_ = 0;
@@ -240,8 +241,15 @@ void Simulation<Space>::compute_forces() {
 
 template <class Space>
 void Simulation<Space>::compute_forces_at(double t) {
+  if (model_.record_contacts) {
+    // Sized to the list's capacity and the wall slots, grown with them.
+    const std::size_t entries = list_.partners.extent(0), slots = std::size_t(p_.n) * walls_.count;
+    if (log_.pairs.extent(0) < entries) log_.pairs = ContactLogView<Space>("tumble::Contacts::pair_log", entries);
+    if (log_.walls.extent(0) < slots) log_.walls = ContactLogView<Space>("tumble::Walls::contact_log", slots);
+    log_.valid = true;
+  }
   compute_contact_forces(p_, list_, pairs_, walls_, wall_contacts_, motion_at(t), model_.gravity, model_.dt,
-                         model_.accumulation, pair_lanes_);
+                         model_.accumulation, pair_lanes_, log_);
 }
 
 // Kick-drift-kick, with the closing half kick of each step fused into the
@@ -395,6 +403,7 @@ void Simulation<Space>::restore(const SimulationCheckpoint& c) {
   }
   time_ = c.time;
   counters_.steps = c.step;
+  log_.valid = false;  // the forces came from the file, not from an evaluation here
 }
 
 template <class Space>
@@ -470,6 +479,56 @@ std::vector<std::array<std::int64_t, 2>> Simulation<Space>::neighbour_pairs() co
       if (list_.half) pairs.push_back({ids[part[e]], ids[i]});  // the row the half list leaves out
     }
   return pairs;
+}
+
+template <class Space>
+std::vector<ContactRecord> Simulation<Space>::contacts() const {
+  if (!model_.record_contacts) throw std::logic_error("Simulation::contacts: the model does not record contacts");
+  std::vector<ContactRecord> out;
+  if (!log_.valid || p_.n == 0) return out;
+  using C = ContactLogColumns;
+  const auto ids = detail::to_host_vector<std::int64_t>(p_.id, p_.n);
+  const auto off = detail::to_host_vector<int>(list_.offsets, p_.n + 1);
+  const auto part = detail::to_host_vector<int>(list_.partners, list_.entries);
+  const auto pairs = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), log_.pairs);
+  const auto walls = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), log_.walls);
+  auto record = [&](const auto& log, std::size_t row, std::int64_t a, std::int64_t b, int wall, double sign) {
+    ContactRecord r;
+    r.a = a;
+    r.b = b;
+    r.wall = wall;
+    r.overlap = log(row, C::overlap);
+    r.normal_force = log(row, C::normal_force);
+    for (int k = 0; k < 3; ++k) {
+      r.tangential[k] = sign * log(row, C::tangential + k);
+      r.normal[k] = sign * log(row, C::normal + k);
+    }
+    out.push_back(r);
+  };
+  for (int i = 0; i < p_.n; ++i)
+    for (int e = off[i]; e < off[i + 1]; ++e) {
+      if (pairs(e, C::touching) == 0.0) continue;
+      const std::int64_t a = ids[i], b = ids[part[e]];
+      if (a < b) record(pairs, e, a, b, -1, 1.0);
+      // A full list holds the pair in both rows: the lower id's row speaks
+      // for it. A half list holds it once: seen from the higher id, turned
+      // round (the opposite tangential force and normal, the same overlap
+      // and normal force).
+      else if (list_.half) record(pairs, e, b, a, -1, -1.0);
+    }
+  for (int i = 0; i < p_.n; ++i)
+    for (int k = 0; k < walls_.count; ++k) {
+      const std::size_t row = std::size_t(i) * walls_.count + k;
+      if (walls(row, C::touching) != 0.0) record(walls, row, ids[i], -1, k, 1.0);
+    }
+  // Pairs, then walls, each by ids: independent of the particle order and
+  // the list layout.
+  std::sort(out.begin(), out.end(), [](const ContactRecord& x, const ContactRecord& y) {
+    if ((x.wall >= 0) != (y.wall >= 0)) return x.wall < 0;
+    if (x.a != y.a) return x.a < y.a;
+    return x.wall >= 0 ? x.wall < y.wall : x.b < y.b;
+  });
+  return out;
 }
 
 template <class Space>

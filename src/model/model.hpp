@@ -30,6 +30,10 @@ struct Model {
   Accumulation accumulation = Accumulation::deterministic;
   PairList pair_list = PairList::automatic;  // neighbour-list layout (model/accumulation.hpp)
   int check_every = 50;       // steps between escape/NaN checks
+  // Keep every contact of the last force evaluation (Simulation::contacts;
+  // contacts/contact_log.hpp): the explicit cases' contacts.csv and
+  // trajectory overlaps. Off for the blender runs (a row per list entry).
+  bool record_contacts = false;
 };
 
 }  // namespace tumble

@@ -110,15 +110,16 @@ struct WallContactSum {
   Kokkos::View<laws::PairParams*, Space> params;
   Kokkos::View<long long, Space> escape;
   Kokkos::View<double*, Space> drive;
+  ContactLogView<Space> log;  // per slot i * nw + k (contacts/contact_log.hpp); empty: not kept
   BodyMotion body;
   double dt;
   int nw, nwm;
 
   WallContactSum(const ParticleState<Space>& state, const WallSet<Space>& walls, const WallContacts<Space>& contacts,
-                 const BodyMotion& motion, double step)
+                 const BodyMotion& motion, double step, const ContactLogView<Space>& wall_log = {})
       : p(state), specs(walls.specs), band_slot(walls.band_slot), band_nodes(walls.band_nodes),
-        hist(contacts.history), touched(contacts.touched), params(contacts.params), escape(contacts.escape), drive(contacts.drive), body(motion), dt(step),
-        nw(walls.count), nwm(contacts.wall_materials) {}
+        hist(contacts.history), touched(contacts.touched), params(contacts.params), escape(contacts.escape),
+        drive(contacts.drive), log(wall_log), body(motion), dt(step), nw(walls.count), nwm(contacts.wall_materials) {}
 
   // Clears slot (i, k) unless its bit in `was` says it already holds zeros.
   KOKKOS_INLINE_FUNCTION void clear(int i, int k, std::uint32_t was) const {
@@ -134,6 +135,7 @@ struct WallContactSum {
     const Vec3 xi = load3(p.pos, i);
     const double r = p.pos(i, 3);
     for (int k = 0; k < nw; ++k) {
+      log_no_contact(log, i * nw + k);  // overwritten below if it touches
       const WallSpec& w = specs(k);
       const Vec3 xb = w.rotating ? transpose_times(body.rotation, xi - body.centre) + body.centre : xi;
       double phi;
@@ -198,6 +200,7 @@ struct WallContactSum {
       const int material = static_cast<int>(p.spin(i, 3));
       const auto res = laws::contact_response(params(material * nwm + w.material), c, dt, delta_t);
       store3(hist, i * nw + k, delta_t);
+      log_contact(log, i * nw + k, c, res);
       now |= bit;
       sum.force += res.force;
       sum.torque += res.torque;

@@ -33,10 +33,12 @@ _failures = []
 DEFAULT_GLOBAL_ARGS = ("--threads", "1")
 
 
-def check(condition, message):
-    """Records a failed check (and prints it); returns the condition."""
+def check(condition, message, quiet=False):
+    """Records a failed check (and prints it); returns the condition. quiet:
+    print only a failure (checks repeated for every row of a table)."""
     if condition:
-        print("ok:   " + message)
+        if not quiet:
+            print("ok:   " + message)
     else:
         print("FAIL: " + message)
         _failures.append(message)

@@ -38,7 +38,8 @@ if not os.path.isfile(os.path.join(out, "trajectory.csv")):
 leftovers = [f for f in os.listdir(out) if ".tmp-" in f or f.endswith(".partial")]
 T.check(not leftovers, f"no temporaries or .partial files left ({leftovers})")
 
-traj_cols = ["time", "id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy", "fz", "tx", "ty", "tz"]
+traj_cols = ["time", "id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "fx", "fy", "fz", "tx", "ty", "tz",
+             "overlap", "contacts"]
 header, rows = T.read_csv(os.path.join(out, "trajectory.csv"))
 T.check(header == traj_cols, f"trajectory.csv columns {header}")
 rows = [[float(v) for v in r] for r in rows]
@@ -84,6 +85,20 @@ for r in samples[-1]:
     T.check(abs(abs(vx_end) - restitution * abs(vx_start)) <= 0.02 * abs(vx_start),
             f"particle {i}: parting speed {abs(vx_end):.4f} ~ e x {abs(vx_start)} (2 %)")
     T.check(all(abs(r[col[c]]) == 0.0 for c in ("fx", "fy", "fz")), f"particle {i}: no force after the contact ended")
+    T.check(r[col["overlap"]] == 0.0 and r[col["contacts"]] == 0.0, f"particle {i}: no contact left at the end")
+
+# The trajectory's overlap column is the geometric overlap of the two spheres.
+radius = [float(p["radius"]) for p in case["particle"]]
+deepest = 0.0
+for s in samples:
+    x = [[r[col[c]] for c in ("x", "y", "z")] for r in s]
+    geo = max(0.0, radius[0] + radius[1] - math.dist(x[0], x[1]))
+    deepest = max(deepest, geo)
+    for r in s:
+        T.check(abs(r[col["overlap"]] - geo) <= 1e-9 * radius[0] and r[col["contacts"]] == (1 if geo > 0 else 0),
+                f"t = {r[col['time']]:.3g} s, particle {int(r[col['id']])}: overlap {r[col['overlap']]:.6g} m is "
+                f"R0 + R1 - |x1 - x0| = {geo:.6g} m, contacts {int(r[col['contacts']])}", quiet=True)
+T.check(deepest > 1e-4, f"the spheres overlapped ({deepest:.4g} m at the deepest sample)")
 
 # final_state.csv: the same state as the last trajectory sample.
 fs_cols = ["time", "id", "x", "y", "z", "vx", "vy", "vz", "wx", "wy", "wz", "radius", "material", "species"]
@@ -104,4 +119,45 @@ p_final = [sum(mass[int(r[fcol["id"]])] * r[fcol[c]] for r in frows) for c in ("
 dp = max(abs(a - b) for a, b in zip(p_first, p_final))
 T.check(dp <= 1e-9 * scale, f"final_state momentum {p_final}: |dp| = {dp:.3g} <= 1e-9 x {scale:.6g}")
 T.check("final_state.csv" in stdout, "stdout names the files written")
+T.check(not os.path.exists(os.path.join(out, "contacts.csv")), "no contacts.csv unless asked for")
+
+# [output] contacts = true: contacts.csv at the trajectory's times, one row
+# per touching pair, consistent with the trajectory's force and overlap.
+out2 = ctx.path("impact-contacts")
+rc, stdout, stderr = ctx.run(["run", case_path, "--out", out2, "--quiet", "--set", "output.contacts=true"])
+T.check(rc == 0, f"with output.contacts = true: exit code {rc} is 0")
+cpath = os.path.join(out2, "contacts.csv")
+T.check(os.path.isfile(cpath), "contacts.csv written")
+if not os.path.isfile(cpath):
+    T.finish()
+cheader, crows = T.read_csv(cpath)
+contact_cols = ["time", "a", "b", "wall", "overlap", "fn", "ftx", "fty", "ftz", "nx", "ny", "nz"]
+T.check(cheader == contact_cols, f"contacts.csv columns {cheader}")
+crows = [[float(v) for v in r] for r in crows]
+ccol = {name: i for i, name in enumerate(cheader)}
+by_time = {}
+for r in crows:
+    by_time.setdefault(r[ccol["time"]], []).append(r)
+T.check(set(by_time) <= set(times), "contacts.csv rows are at trajectory sample times")
+_, rows2 = T.read_csv(os.path.join(out2, "trajectory.csv"))
+rows2 = [[float(v) for v in r] for r in rows2]
+T.check(rows2 == rows, "asking for contacts.csv changes nothing in the trajectory")
+touching_samples = [s for s in samples if s[0][col["overlap"]] > 0]
+T.check(len(by_time) == len(touching_samples) > 3, f"a contact row at each of the {len(touching_samples)} samples in contact")
+for s in touching_samples:
+    t = s[0][col["time"]]
+    c = by_time.get(t, [])
+    if len(c) != 1:
+        T.check(False, f"t = {t}: one contact row, not {len(c)}")
+        continue
+    c = c[0]
+    T.check((int(c[ccol["a"]]), int(c[ccol["b"]]), int(c[ccol["wall"]])) == (0, 1, -1), f"t = {t}: the pair 0-1", quiet=True)
+    T.check(abs(c[ccol["overlap"]] - s[0][col["overlap"]]) <= 1e-12 * radius[0], f"t = {t}: the trajectory's overlap", quiet=True)
+    # No gravity here: particle 0's force is its one contact's, F_t - fn n.
+    n = [c[ccol[k]] for k in ("nx", "ny", "nz")]
+    for k, (f, ft) in enumerate(zip(("fx", "fy", "fz"), ("ftx", "fty", "ftz"))):
+        expect = c[ccol[ft]] - c[ccol["fn"]] * n[k]
+        T.check(abs(s[0][col[f]] - expect) <= 1e-9 * c[ccol["fn"]] and abs(s[1][col[f]] + expect) <= 1e-9 * c[ccol["fn"]],
+                f"t = {t}: {f} of both spheres from the contact row ({expect:.6g} N)", quiet=True)
+T.check("contacts.csv" in stdout, "stdout names contacts.csv")
 T.finish()

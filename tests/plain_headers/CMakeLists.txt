@@ -18,6 +18,9 @@ set(plain_headers
   walls/wall_spec.hpp
   geometry/grid_sampling.hpp
   integration/checkpoint_data.hpp
+  integration/contact_record.hpp
+  integration/engine.hpp
+  integration/run_figures.hpp
   particles/particle_spec.hpp)
 
 set(plain_units)

@@ -145,6 +145,15 @@ TEST_CASE("keys of the other kind of case are refused with the reason", "[config
   CHECK_THAT(error_of(t3), Contains(at(t3, "duration = 2") + " [simulation] duration = 2: a blender case runs for"));
   const std::string t4 = two_spheres + "snapshot_interval = 1\n";
   CHECK_THAT(error_of(t4), Contains(at(t4, "snapshot_interval") + " [output] snapshot_interval = 1: counts revolutions"));
+  // A blender run writes no trajectory or contact tables: said, not ignored
+  // in silence (a warning: older blender cases set write_final_state).
+  for (const std::string key : {"contacts", "trajectory_ids", "write_final_state"}) {
+    const std::string t5 = small_blender + "\n[output]\n" + key + (key == "trajectory_ids" ? " = [3]\n" : " = true\n");
+    const CaseConfig c = read_case_text(t5, "bad.toml");
+    REQUIRE(c.warnings.size() == 1);
+    CHECK_THAT(c.warnings[0], Contains(at(t5, key) + " [output] " + key + ": ignored: it belongs to an explicit case"));
+  }
+  CHECK(read_case_text(small_blender, "bad.toml").warnings.empty());
 }
 
 TEST_CASE("blender case errors name the table, the key and the line", "[config][unit]") {
