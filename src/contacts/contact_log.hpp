@@ -19,13 +19,17 @@ namespace tumble {
 
 // One row: the contact seen from the row's particle (the list row's, or the
 // particle of a wall slot).
+// (An enum, not static constexpr members: View indices are taken by
+// reference, which device code cannot do with a host-side static.)
 struct ContactLogColumns {
-  static constexpr int touching = 0;  // 1: in contact at that evaluation; 0: the rest of the row is stale
-  static constexpr int overlap = 1;   // m
-  static constexpr int normal_force = 2;  // clipped total normal force magnitude |F_n|, N
-  static constexpr int tangential = 3;    // F_t on the row's particle (3), N
-  static constexpr int normal = 6;        // unit normal from the row's particle towards the other body (3)
-  static constexpr int count = 9;
+  enum : int {
+    touching = 0,      // 1: in contact at that evaluation; 0: the rest of the row is stale
+    overlap = 1,       // m
+    normal_force = 2,  // clipped total normal force magnitude |F_n|, N
+    tangential = 3,    // F_t on the row's particle (3), N
+    normal = 6,        // unit normal from the row's particle towards the other body (3)
+    count = 9
+  };
 };
 
 template <class Space>
