@@ -4,19 +4,25 @@
 // parameter. Re-running the same command resumes: finished runs (DONE) are
 // skipped, checkpointed ones continue, and an incomplete directory without a
 // checkpoint is set aside (renamed, never deleted) and started again.
+// --jobs N runs up to N points at once as separate processes
+// (app/sweep_workers); a failed point does not stop the others.
 #include <cmath>
 #include <cstdio>
 #include <ctime>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <sstream>
+#include <thread>
 
 #include "analysis/plots.hpp"
 #include "analysis/time_series.hpp"
 #include "app/commands.hpp"
+#include "app/interrupt.hpp"
 #include "app/run_directory.hpp"
 #include "app/run_log.hpp"
 #include "app/run_options.hpp"
+#include "app/sweep_workers.hpp"
 #include "config/case_diff.hpp"
 #include "config/case_file.hpp"
 #include "core/error.hpp"
@@ -34,6 +40,8 @@ struct SweepOptions {
   std::vector<std::string> overrides;
   std::string out_dir;
   double stop_after = -1;
+  int jobs = 1;              // points at once; 1: one after another in this process
+  std::vector<int> devices;  // GPUs for the workers (--backend cuda); empty: every visible one
 } sweep_options;
 
 struct Axis {
@@ -93,12 +101,13 @@ void check_finished_point(const RunPaths& paths, const std::string& name, const 
 // starts it again.
 // With --quiet only the note that a folder was moved aside is printed (it
 // tells where a user's files went).
-void run_or_resume(RunOptions run, const std::string& name, const std::string& backend, bool quiet) {
-  run.quiet = quiet;
+// False for a finished point (skipped); otherwise sets run.resume when it
+// has a checkpoint, or sets an incomplete folder aside.
+bool prepare_point(RunOptions& run, const std::string& name, bool quiet) {
   const RunPaths paths{run.out_dir};
   if (file_exists(paths.done_marker())) {
     if (!quiet) std::fprintf(stderr, "tumble sweep: %s finished earlier, skipped (same case)\n", name.c_str());
-    return;
+    return false;
   }
   if (file_exists(paths.checkpoint())) {
     run.resume = true;
@@ -107,8 +116,23 @@ void run_or_resume(RunOptions run, const std::string& name, const std::string& b
     std::filesystem::rename(run.out_dir, aside);
     std::fprintf(stderr, "tumble sweep: %s had no checkpoint; moved to %s and started again\n", name.c_str(), aside.c_str());
   }
+  return true;
+}
+
+void run_or_resume(RunOptions run, const std::string& name, const std::string& backend, bool quiet) {
+  run.quiet = quiet;
+  if (!prepare_point(run, name, quiet)) return;
   if (!quiet) std::fprintf(stderr, "tumble sweep: run %s%s\n", name.c_str(), run.resume ? " (resuming)" : "");
   run_case(run, backend);
+}
+
+// The command line of a worker for one point (after the global options).
+std::vector<std::string> worker_arguments(const RunOptions& run) {
+  std::vector<std::string> args = {"run", run.case_path, "--out", run.out_dir};
+  for (const auto& o : run.overrides) args.insert(args.end(), {"--set", o});
+  if (run.resume) args.push_back("--resume");
+  if (run.stop_after_revolutions >= 0) args.insert(args.end(), {"--stop-after", io::csv_number(run.stop_after_revolutions)});
+  return args;
 }
 
 // The summary of a sweep, one row per finished point, from each run's
@@ -123,6 +147,7 @@ struct SweepSummary {
   std::vector<analysis::IndexRates> all_rates;
   bool numeric_first = true;  // the first varied parameter's values are all numbers
   int finished = 0, total = 0;
+  std::vector<std::pair<std::string, std::string>> missing;  // (point, why) of the points without rates
 
   static const char* const* index_names() {
     static const char* const names[] = {"full", "axial", "radial"};
@@ -228,6 +253,10 @@ struct SweepSummary {
     out += "\nk: fitted mixing rate per revolution (M = 1 - (1 - M0) exp(-k N)), ± its standard error from the "
            "fit alone (successive samples are correlated, so seeds spread more); \"no fit\": the fit failed "
            "(summary.csv has its message). Drive: mean over the samples at full speed.\n";
+    if (!missing.empty()) {
+      out += "\nNot finished (no rates yet; the same command resumes them):\n\n";
+      for (const auto& [name, why] : missing) out += "- " + name + ": " + why + "\n";
+    }
     return out;
   }
 
@@ -236,6 +265,7 @@ struct SweepSummary {
     io::write_file_atomically(root + "/summary.md", markdown(axes));
     std::printf("tumble sweep: %d of %d runs finished; summary %s/summary.csv and summary.md\n", finished, total,
                 root.c_str());
+    for (const auto& [name, why] : missing) std::printf("  not finished: %s (%s)\n", name.c_str(), why.c_str());
     if (finished > 0 && numeric_first && axes.size() == 1) {
       std::string message;
       if (analysis::plot_rate_vs_parameter(xs, all_rates, axes[0].key, root + "/rates.png", "tumble sweep", &message))
@@ -277,17 +307,62 @@ int run_sweep(const CommonOptions& common) {
     if (file_exists(RunPaths{run.out_dir}.done_marker())) check_finished_point(RunPaths{run.out_dir}, name, now);
   } while (next_combination(index, axes));
 
+  const bool workers = o.jobs > 1 || !o.devices.empty();
+  std::vector<WorkerSlot> slots;
+  if (workers) {
+    const int cores = common.threads > 0 ? common.threads : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+    slots = make_worker_slots(common.backend, o.jobs, cores, o.devices);  // refused here, before anything is made
+  }
   make_directories(root);
   SweepSummary summary(axes);
-  do {
-    ++summary.total;
-    std::string name;
-    const RunOptions run = combination_run(o, axes, index, root, name);
-    run_or_resume(run, name, common.backend, common.quiet);
-    stop_run_log();  // the sweep's own lines stay out of the point's run.log
-    if (file_exists(RunPaths{run.out_dir}.rates())) summary.add(axes, index, run.out_dir, name);
-  } while (next_combination(index, axes));
+  std::vector<std::string> failures;
+  if (workers) {
+    // Separate processes, up to --jobs at once (app/sweep_workers). Ctrl-C
+    // or SIGTERM stops the launching and lets the running points
+    // checkpoint; the summary is still written.
+    const InterruptGuard guard;
+    if (!common.quiet)
+      std::fprintf(stderr, "tumble sweep: %zu worker(s) on %s, each on %s\n", slots.size(), common.backend.c_str(),
+                   slots[0].label.c_str());
+    std::vector<WorkerJob> jobs;
+    std::map<std::string, std::string> why;
+    do {
+      std::string name;
+      RunOptions run = combination_run(o, axes, index, root, name);
+      if (prepare_point(run, name, common.quiet))
+        jobs.push_back({name + (run.resume ? " (resuming)" : ""), worker_arguments(run), root + "/" + name + ".log"});
+    } while (next_combination(index, axes));
+    for (const WorkerResult& r : run_workers(jobs, slots, common.quiet))
+      if (!r.ok) {
+        const std::string point = r.name.substr(0, r.name.find(" (resuming)"));
+        why[point] = r.reason;
+        failures.push_back(point + " (" + r.reason + ")");
+      }
+    do {
+      ++summary.total;
+      std::string name;
+      const RunOptions run = combination_run(o, axes, index, root, name);
+      if (file_exists(RunPaths{run.out_dir}.rates())) summary.add(axes, index, run.out_dir, name);
+      else summary.missing.push_back({name, why.count(name) ? why[name] : "stopped before the end (--stop-after)"});
+    } while (next_combination(index, axes));
+  } else {
+    do {
+      ++summary.total;
+      std::string name;
+      const RunOptions run = combination_run(o, axes, index, root, name);
+      run_or_resume(run, name, common.backend, common.quiet);
+      stop_run_log();  // the sweep's own lines stay out of the point's run.log
+      if (file_exists(RunPaths{run.out_dir}.rates())) summary.add(axes, index, run.out_dir, name);
+      else summary.missing.push_back({name, "stopped before the end (--stop-after or interrupted)"});
+    } while (next_combination(index, axes));
+  }
   summary.write(root, axes);
+  if (!failures.empty()) {
+    std::string list;
+    for (const auto& f : failures) list += (list.empty() ? "" : "; ") + f;
+    throw RunAborted(std::to_string(failures.size()) + " point(s) of the sweep failed: " + list +
+                     ". The others are in the summary; the same command resumes the failed ones from their checkpoints");
+  }
   return 0;
 }
 }  // namespace
@@ -299,6 +374,12 @@ Command register_sweep(CLI::App& app) {
   cmd->add_option("--set", sweep_options.overrides, "override a case value for every run");
   cmd->add_option("--out", sweep_options.out_dir, "sweep directory (default runs/<case name>-sweep)");
   cmd->add_option("--stop-after", sweep_options.stop_after, "stop each run after this many revolutions (testing)");
+  cmd->add_option("--jobs", sweep_options.jobs,
+                  "run up to this many points at once, as separate processes: on the CPU the threads (--threads, "
+                  "default all cores) divided evenly between them, with CUDA one GPU each")
+      ->check(CLI::Range(1, 4096));
+  cmd->add_option("--devices", sweep_options.devices, "GPUs for the workers with --backend cuda, e.g. 0,1 (default: all visible)")
+      ->delimiter(',');
   return {cmd, run_sweep};
 }
 

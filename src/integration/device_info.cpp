@@ -86,4 +86,12 @@ double copy_bandwidth(const std::string& backend, std::size_t bytes) { return wi
 
 double device_free_bytes(const std::string& backend) { return with_backend(backend, FreeMemory{}); }
 
+int gpu_count() {
+#ifdef KOKKOS_ENABLE_CUDA
+  int count = 0;
+  if (cudaGetDeviceCount(&count) == cudaSuccess) return count;
+#endif
+  return 0;
+}
+
 }  // namespace tumble

@@ -22,6 +22,10 @@ std::string device_description(const std::string& backend);
 // backend's memory space.
 double copy_bandwidth(const std::string& backend, std::size_t bytes);
 
+// GPUs this process can see (cudaGetDeviceCount; CUDA_VISIBLE_DEVICES
+// applies); 0 in a build without CUDA or where the driver finds none.
+int gpu_count();
+
 // Free device memory in bytes for a GPU backend (cudaMemGetInfo); 0 for the
 // host backends (their memory is checked against /proc/meminfo elsewhere).
 double device_free_bytes(const std::string& backend);

@@ -1,0 +1,109 @@
+#!/usr/bin/env python3
+"""cli_sweep_jobs: `tumble sweep --jobs 2` runs two points at once as
+separate processes; a worker killed half-way does not stop the other, and
+the same command again resumes it, ending with the summary of a sweep that
+was never interrupted.
+
+1. Reference: the two-point sweep (fill.seed = 1, 2; one revolution of the
+   tiny tote) one point after the other, in one process.
+2. `tumble --threads 2 sweep ... --jobs 2`: stderr says 2 workers of 1
+   thread each (the cores divided, never more threads than cores) and
+   names each worker's pid; once seed 2 has written its first checkpoint,
+   that worker is killed with SIGKILL. The sweep goes on: exit code 3, the
+   killed point reported as killed by signal 9; seed 1 finishes; summary.csv
+   has seed 1's row only and summary.md lists seed 2 as not finished.
+3. The same command again: seed 1 is skipped (finished), seed 2 resumes
+   from its checkpoint; exit 0; summary.csv equals the reference's in every
+   cell but the wall time; each point's rates.csv and mixing.csv are
+   byte-for-byte the reference's.
+4. --jobs 3 on 2 threads makes 2 workers; --devices without CUDA is refused
+   (exit 2) before anything runs.
+"""
+import os
+import signal
+import subprocess
+import threading
+import time
+
+import clitest as T
+
+ctx = T.Context()
+values = ["1", "2"]
+names = [f"fill.seed_{v}" for v in values]
+common = ["sweep", T.TINY_BLENDER, "--vary", "fill.seed=" + ",".join(values), "--set", "blender.revolutions=1",
+          *ctx.blender_args()]
+
+# 1. the reference, uninterrupted, in one process
+ref = ctx.path("reference")
+rc, _, _ = ctx.run(common + ["--out", ref])
+T.check(rc == 0, f"reference sweep: exit code {rc}")
+ref_header, ref_rows = T.read_csv(os.path.join(ref, "summary.csv"))
+T.check(len(ref_rows) == 2, f"reference summary has 2 rows ({len(ref_rows)})")
+
+# 2. two workers, one killed after its first checkpoint
+par = ctx.path("parallel")
+cmd = ctx.tumble_cmd(common + ["--out", par, "--jobs", "2"], global_args=["--threads", "2"])
+print("$ " + " ".join(cmd))
+p = subprocess.Popen(cmd, cwd=ctx.work, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+err_lines, out_text = [], []
+reader = threading.Thread(target=lambda: err_lines.extend(iter(p.stderr.readline, "")), daemon=True)
+reader.start()
+out_reader = threading.Thread(target=lambda: out_text.append(p.stdout.read()), daemon=True)
+out_reader.start()
+victim = names[1]
+checkpoint = os.path.join(par, victim, "checkpoint.h5")
+killed_pid, deadline = None, time.monotonic() + 400
+while p.poll() is None and time.monotonic() < deadline and killed_pid is None:
+    pid = next((int(l.split("pid ")[1].split(",")[0]) for l in list(err_lines) if f"run {victim} (worker" in l), None)
+    if pid is not None and os.path.exists(checkpoint) and not os.path.exists(os.path.join(par, victim, "DONE")):
+        os.kill(pid, signal.SIGKILL)
+        killed_pid = pid
+        print(f"  killed the worker of {victim} (pid {pid}) after its first checkpoint")
+    time.sleep(0.02)
+try:
+    rc = p.wait(timeout=400)
+except subprocess.TimeoutExpired:
+    p.kill()
+    T.fatal("the sweep with --jobs 2 did not end within 400 s")
+reader.join(5)
+out_reader.join(5)
+err = "".join(err_lines)
+print("  [stderr]\n" + "\n".join("    " + l for l in err.strip().splitlines()[-12:]))
+T.check(killed_pid is not None, f"the worker of {victim} was found and killed mid-run")
+T.check("2 worker(s) on openmp, each on 1 thread" in err, "2 workers of 1 thread each on 2 threads")
+T.check(rc == 3, f"a sweep with a killed point exits with 3 ({rc})")
+T.check(f"{victim} failed: killed by signal 9 (SIGKILL)" in err, "the killed point is reported with its signal")
+T.check(os.path.isfile(os.path.join(par, names[0], "DONE")), f"{names[0]} finished although {victim} was killed")
+T.check(not os.path.exists(os.path.join(par, victim, "DONE")), f"{victim} is not finished")
+_, rows = T.read_csv(os.path.join(par, "summary.csv"))
+T.check([r[-2] for r in rows] == [names[0]], f"summary.csv holds the finished point only ({[r[-2] for r in rows]})")
+with open(os.path.join(par, "summary.md")) as f:
+    md = f.read()
+T.check("Not finished" in md and f"- {victim}: killed by signal 9" in md, "summary.md lists the killed point as not finished")
+
+# 3. the same command again resumes the killed point
+rc, out, err = ctx.run(common + ["--out", par, "--jobs", "2"], global_args=["--threads", "2"])
+T.check(rc == 0, f"the sweep run again: exit code {rc}")
+T.check(f"{names[0]} finished earlier, skipped" in err, f"{names[0]} is skipped")
+T.check(f"run {victim} (resuming) (worker" in err, f"{victim} resumes from its checkpoint")
+header, rows = T.read_csv(os.path.join(par, "summary.csv"))
+T.check(header == ref_header, "summary.csv has the reference's columns")
+wall = header.index("wall_time_s")
+strip = lambda table: [[c for k, c in enumerate(r) if k != wall] for r in table]
+T.check(strip(rows) == strip(ref_rows), "summary.csv equals the uninterrupted sweep's in every cell but the wall time")
+for name in names:
+    for table in ("rates.csv", "mixing.csv"):
+        a, b = os.path.join(par, name, table), os.path.join(ref, name, table)
+        same = os.path.isfile(a) and os.path.isfile(b) and T.sha256(a) == T.sha256(b)
+        T.check(same, f"{name}/{table} is byte-for-byte the reference's")
+
+# 4. the workers never oversubscribe; --devices needs CUDA
+three = ctx.path("three")
+rc, out, err = ctx.run(["sweep", T.TINY_BLENDER, "--vary", "fill.seed=1", "--out", three, "--jobs", "3",
+                        "--stop-after", "0.01", *ctx.blender_args()], global_args=["--threads", "2"])
+T.check(rc == 0 and "2 worker(s) on openmp, each on 1 thread" in err, f"--jobs 3 on 2 threads: 2 workers (rc {rc})")
+rc, out, err = ctx.run(common + ["--out", ctx.path("devices"), "--jobs", "2", "--devices", "0"],
+                       global_args=["--threads", "2", "--backend", "openmp"])
+T.check(rc == 2 and "--devices: only with --backend cuda" in err, f"--devices with openmp refused (rc {rc})")
+T.check(not os.path.exists(ctx.path("devices")), "nothing made for the refused sweep")
+T.finish()
