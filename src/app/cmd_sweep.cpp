@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
+#include <cstdlib>
 #include <sstream>
 #include <thread>
 
@@ -22,6 +23,7 @@
 #include "app/run_directory.hpp"
 #include "app/run_log.hpp"
 #include "app/run_options.hpp"
+#include "app/sweep_slurm.hpp"
 #include "app/sweep_workers.hpp"
 #include "config/case_diff.hpp"
 #include "config/case_file.hpp"
@@ -42,7 +44,42 @@ struct SweepOptions {
   double stop_after = -1;
   int jobs = 1;              // points at once; 1: one after another in this process
   std::vector<int> devices;  // GPUs for the workers (--backend cuda); empty: every visible one
+  bool slurm = false;        // write the Slurm job-array script instead of running
+  bool submit = false;       // ... and sbatch it
+  SlurmOptions slurm_options;
+  std::string collect_dir;   // --collect: only the summary of the sweep in this folder
 } sweep_options;
+
+// The sweep's definition, kept in <sweep>/sweep.json, so that `--collect`
+// (after a Slurm job array, or any time) knows the points without the
+// command line.
+void write_definition(const SweepOptions& o, const std::string& root) {
+  nlohmann::json j;
+  j["case"] = std::filesystem::absolute(o.case_path).string();
+  j["vary"] = o.vary;
+  j["set"] = o.overrides;
+  j["stop_after"] = o.stop_after;
+  io::write_file_atomically(root + "/sweep.json", j.dump(2) + "\n");
+}
+
+SweepOptions read_definition(const std::string& root) {
+  const std::string path = root + "/sweep.json";
+  if (!file_exists(path))
+    throw InputError("tumble sweep --collect: " + path + " is missing (not a sweep folder, or one made before 2026-12-17)");
+  SweepOptions o;
+  try {
+    std::ifstream in(path);
+    const nlohmann::json j = nlohmann::json::parse(in);
+    o.case_path = j.at("case").get<std::string>();
+    o.vary = j.at("vary").get<std::vector<std::string>>();
+    o.overrides = j.at("set").get<std::vector<std::string>>();
+    o.stop_after = j.value("stop_after", -1.0);
+  } catch (const std::exception& e) {
+    throw InputError("tumble sweep --collect: " + path + " cannot be read: " + e.what());
+  }
+  o.out_dir = root;
+  return o;
+}
 
 struct Axis {
   std::string key;
@@ -254,7 +291,8 @@ struct SweepSummary {
            "fit alone (successive samples are correlated, so seeds spread more); \"no fit\": the fit failed "
            "(summary.csv has its message). Drive: mean over the samples at full speed.\n";
     if (!missing.empty()) {
-      out += "\nNot finished (no rates yet; the same command resumes them):\n\n";
+      out += "\nNot finished (no rates yet; running the sweep again, or submitting its Slurm script again, resumes "
+             "them):\n\n";
       for (const auto& [name, why] : missing) out += "- " + name + ": " + why + "\n";
     }
     return out;
@@ -284,8 +322,75 @@ bool next_combination(std::vector<std::size_t>& index, const std::vector<Axis>& 
   return k < axes.size();
 }
 
+// Why a point has no rates yet, from what its folder holds.
+std::string missing_reason(const std::string& run_dir) {
+  const RunPaths paths{run_dir};
+  if (!file_exists(run_dir)) return "not started";
+  if (file_exists(paths.checkpoint())) return "stopped with a checkpoint (--stop-after, a time limit, a failure)";
+  return "started, no checkpoint yet";
+}
+
+// The summary of the sweep in `root` from what has finished; `why` gives
+// the reason for points that failed here.
+void write_summary(const SweepOptions& o, const std::vector<Axis>& axes, const std::string& root,
+                   const std::map<std::string, std::string>& why) {
+  SweepSummary summary(axes);
+  std::vector<std::size_t> index(axes.size(), 0);
+  do {
+    ++summary.total;
+    std::string name;
+    const RunOptions run = combination_run(o, axes, index, root, name);
+    if (file_exists(RunPaths{run.out_dir}.rates())) summary.add(axes, index, run.out_dir, name);
+    else summary.missing.push_back({name, why.count(name) ? why.at(name) : missing_reason(run.out_dir)});
+  } while (next_combination(index, axes));
+  summary.write(root, axes);
+}
+
+int collect_sweep(const std::string& root) {
+  const SweepOptions o = read_definition(root);
+  std::vector<Axis> axes;
+  for (const auto& v : o.vary) axes.push_back(parse_vary(v));
+  write_summary(o, axes, root, {});
+  return 0;
+}
+
+// --slurm: the job-array script, one task per point not yet finished or
+// not; a finished point's task exits at once (the script checks DONE).
+int emit_slurm(const SweepOptions& o, const std::vector<Axis>& axes, const std::string& root, const CommonOptions& common) {
+  std::vector<SlurmPoint> points;
+  std::vector<std::size_t> index(axes.size(), 0);
+  do {
+    std::string name;
+    RunOptions run = combination_run(o, axes, index, root, name);
+    run.case_path = std::filesystem::absolute(run.case_path).string();
+    run.out_dir = std::filesystem::absolute(run.out_dir).string();
+    std::vector<std::string> args = worker_arguments(run);
+    args.push_back("--quiet");
+    points.push_back({name, args});
+  } while (next_combination(index, axes));
+  const std::string abs_root = std::filesystem::absolute(root).string();
+  const std::string script = abs_root + "/sweep.slurm";
+  // The tasks work in this folder, so relative paths of --set values
+  // (grid.cache_dir, ...) mean what they mean here.
+  io::write_file_atomically(script, slurm_script(this_executable(), common.backend, abs_root,
+                                                 std::filesystem::current_path().string(), points, o.slurm_options));
+  std::printf("tumble sweep: Slurm job array of %zu point(s) in %s\n  submit:  sbatch %s\n  collect: tumble sweep --collect %s\n",
+              points.size(), script.c_str(), script.c_str(), abs_root.c_str());
+  if (!o.submit) return 0;
+  const std::string command = "sbatch " + shell_word(script);
+  std::fflush(stdout);
+  const int rc = std::system(command.c_str());
+  if (rc != 0)
+    throw RunAborted("`" + command + "` failed (exit status " + std::to_string(rc) +
+                     "); the script is written, submit it by hand");
+  return 0;
+}
+
 int run_sweep(const CommonOptions& common) {
+  if (!sweep_options.collect_dir.empty()) return collect_sweep(sweep_options.collect_dir);
   const auto& o = sweep_options;
+  if (o.case_path.empty()) throw InputError("tumble sweep: give the case file (or --collect DIR)");
+  if (o.submit && !o.slurm) throw InputError("tumble sweep: --submit goes with --slurm");
   std::vector<Axis> axes;
   for (const auto& v : o.vary) axes.push_back(parse_vary(v));
   if (axes.empty()) throw InputError("tumble sweep: give at least one --vary key=v1,v2,...");
@@ -307,6 +412,11 @@ int run_sweep(const CommonOptions& common) {
     if (file_exists(RunPaths{run.out_dir}.done_marker())) check_finished_point(RunPaths{run.out_dir}, name, now);
   } while (next_combination(index, axes));
 
+  if (o.slurm) {
+    make_directories(root);
+    write_definition(o, root);
+    return emit_slurm(o, axes, root, common);
+  }
   const bool workers = o.jobs > 1 || !o.devices.empty();
   std::vector<WorkerSlot> slots;
   if (workers) {
@@ -314,7 +424,8 @@ int run_sweep(const CommonOptions& common) {
     slots = make_worker_slots(common.backend, o.jobs, cores, o.devices);  // refused here, before anything is made
   }
   make_directories(root);
-  SweepSummary summary(axes);
+  write_definition(o, root);
+  std::map<std::string, std::string> why;
   std::vector<std::string> failures;
   if (workers) {
     // Separate processes, up to --jobs at once (app/sweep_workers). Ctrl-C
@@ -325,7 +436,6 @@ int run_sweep(const CommonOptions& common) {
       std::fprintf(stderr, "tumble sweep: %zu worker(s) on %s, each on %s\n", slots.size(), common.backend.c_str(),
                    slots[0].label.c_str());
     std::vector<WorkerJob> jobs;
-    std::map<std::string, std::string> why;
     do {
       std::string name;
       RunOptions run = combination_run(o, axes, index, root, name);
@@ -338,25 +448,15 @@ int run_sweep(const CommonOptions& common) {
         why[point] = r.reason;
         failures.push_back(point + " (" + r.reason + ")");
       }
-    do {
-      ++summary.total;
-      std::string name;
-      const RunOptions run = combination_run(o, axes, index, root, name);
-      if (file_exists(RunPaths{run.out_dir}.rates())) summary.add(axes, index, run.out_dir, name);
-      else summary.missing.push_back({name, why.count(name) ? why[name] : "stopped before the end (--stop-after)"});
-    } while (next_combination(index, axes));
   } else {
     do {
-      ++summary.total;
       std::string name;
       const RunOptions run = combination_run(o, axes, index, root, name);
       run_or_resume(run, name, common.backend, common.quiet);
       stop_run_log();  // the sweep's own lines stay out of the point's run.log
-      if (file_exists(RunPaths{run.out_dir}.rates())) summary.add(axes, index, run.out_dir, name);
-      else summary.missing.push_back({name, "stopped before the end (--stop-after or interrupted)"});
     } while (next_combination(index, axes));
   }
-  summary.write(root, axes);
+  write_summary(o, axes, root, why);
   if (!failures.empty()) {
     std::string list;
     for (const auto& f : failures) list += (list.empty() ? "" : "; ") + f;
@@ -369,8 +469,8 @@ int run_sweep(const CommonOptions& common) {
 
 Command register_sweep(CLI::App& app) {
   auto* cmd = app.add_subcommand("sweep", "run a case for every combination of varied values (resumable)");
-  cmd->add_option("case", sweep_options.case_path, "case file (TOML)")->required()->check(CLI::ExistingFile);
-  cmd->add_option("--vary", sweep_options.vary, "key=v1,v2,... (repeatable)")->required();
+  cmd->add_option("case", sweep_options.case_path, "case file (TOML); not with --collect")->check(CLI::ExistingFile);
+  cmd->add_option("--vary", sweep_options.vary, "key=v1,v2,... (repeatable); at least one, except with --collect");
   cmd->add_option("--set", sweep_options.overrides, "override a case value for every run");
   cmd->add_option("--out", sweep_options.out_dir, "sweep directory (default runs/<case name>-sweep)");
   cmd->add_option("--stop-after", sweep_options.stop_after, "stop each run after this many revolutions (testing)");
@@ -380,6 +480,25 @@ Command register_sweep(CLI::App& app) {
       ->check(CLI::Range(1, 4096));
   cmd->add_option("--devices", sweep_options.devices, "GPUs for the workers with --backend cuda, e.g. 0,1 (default: all visible)")
       ->delimiter(',');
+  cmd->add_flag("--slurm", sweep_options.slurm,
+                "write a Slurm job-array script (<out>/sweep.slurm, one task per point) instead of running");
+  cmd->add_flag("--submit", sweep_options.submit, "with --slurm: submit the script with sbatch");
+  cmd->add_option("--slurm-time", sweep_options.slurm_options.time_limit, "time limit of each array task (sbatch --time)")
+      ->capture_default_str();
+  cmd->add_option("--slurm-partition", sweep_options.slurm_options.partition, "partition (default: the cluster's)");
+  cmd->add_option("--slurm-account", sweep_options.slurm_options.account, "account (default: the user's)");
+  cmd->add_option("--slurm-cpus", sweep_options.slurm_options.cpus_per_task,
+                  "CPUs per task, also the task's --threads (default 4; 1 with --backend cuda)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--slurm-gpus", sweep_options.slurm_options.gpus_per_task,
+                  "GPUs per task (--gres=gpu:N; default 1 with --backend cuda, else 0)")
+      ->check(CLI::Range(0, 64));
+  cmd->add_option("--slurm-max-parallel", sweep_options.slurm_options.max_parallel,
+                  "at most this many tasks at once (--array=...%N; default no limit)")
+      ->check(CLI::Range(1, 100000));
+  cmd->add_option("--collect", sweep_options.collect_dir,
+                  "only write the summary (table and plot) of the sweep in this folder from the points that finished")
+      ->check(CLI::ExistingDirectory);
   return {cmd, run_sweep};
 }
 

@@ -25,15 +25,16 @@
 extern char** environ;
 
 namespace tumble::app {
-namespace {
 
-std::string self_executable() {
+std::string this_executable() {
   char path[4096];
   const ssize_t n = readlink("/proc/self/exe", path, sizeof path - 1);
-  if (n <= 0) throw InputError("tumble sweep --jobs: cannot find this executable (/proc/self/exe)");
+  if (n <= 0) throw InputError("tumble sweep: cannot find this executable (/proc/self/exe)");
   path[n] = '\0';
   return path;
 }
+
+namespace {
 
 // The last non-empty line of a worker's log (its error message), shortened.
 std::string last_line(const std::string& path) {
@@ -126,7 +127,7 @@ std::vector<WorkerSlot> make_worker_slots(const std::string& backend, int jobs, 
 
 std::vector<WorkerResult> run_workers(const std::vector<WorkerJob>& jobs, const std::vector<WorkerSlot>& slots,
                                       bool quiet) {
-  const std::string exe = self_executable();
+  const std::string exe = this_executable();
   std::vector<WorkerResult> results(jobs.size());
   std::map<pid_t, std::pair<std::size_t, std::size_t>> running;  // pid -> (job, slot)
   std::vector<bool> slot_busy(slots.size(), false);

@@ -28,6 +28,10 @@ struct WorkerJob {
   std::string log_path;
 };
 
+// This executable's absolute path (/proc/self/exe), for the workers and
+// the Slurm script.
+std::string this_executable();
+
 struct WorkerResult {
   std::string name;
   bool ok = false;

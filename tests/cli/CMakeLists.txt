@@ -30,6 +30,7 @@ set(cli_tests
   resume_bitwise     resume_bitwise.py      600
   sweep_resume       sweep_resume.py        600
   sweep_jobs         sweep_jobs.py          900
+  sweep_slurm        sweep_slurm.py         900
   analyze            analyze.py             600
   random_loading     random_loading.py      600
   info_and_calibrate info_and_calibrate.py  300
