@@ -386,8 +386,19 @@ int emit_slurm(const SweepOptions& o, const std::vector<Axis>& axes, const std::
   return 0;
 }
 
+// A value that goes into an #SBATCH line must be one word: a blank or a
+// line break would end the directive or start another.
+void check_slurm_word(const std::string& option, const std::string& value) {
+  if (value.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-.:,+=@") != std::string::npos)
+    throw InputError("tumble sweep " + option + " '" + value + "': one word of letters, digits and _-.:,+=@");
+}
+
 int run_sweep(const CommonOptions& common) {
-  if (!sweep_options.collect_dir.empty()) return collect_sweep(sweep_options.collect_dir);
+  if (!sweep_options.collect_dir.empty()) {
+    if (!sweep_options.case_path.empty() || !sweep_options.vary.empty() || sweep_options.slurm)
+      throw InputError("tumble sweep --collect DIR takes the folder alone (its sweep.json holds the case and --vary)");
+    return collect_sweep(sweep_options.collect_dir);
+  }
   const auto& o = sweep_options;
   if (o.case_path.empty()) throw InputError("tumble sweep: give the case file (or --collect DIR)");
   if (o.submit && !o.slurm) throw InputError("tumble sweep: --submit goes with --slurm");
@@ -413,6 +424,9 @@ int run_sweep(const CommonOptions& common) {
   } while (next_combination(index, axes));
 
   if (o.slurm) {
+    check_slurm_word("--slurm-time", o.slurm_options.time_limit);
+    check_slurm_word("--slurm-partition", o.slurm_options.partition);
+    check_slurm_word("--slurm-account", o.slurm_options.account);
     make_directories(root);
     write_definition(o, root);
     return emit_slurm(o, axes, root, common);

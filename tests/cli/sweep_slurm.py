@@ -17,7 +17,8 @@ by scripts/bootstrap), and `tumble sweep --collect`.
    rates are the points' own rates.csv cells, and no missing point.
 4. The script submitted again: both tasks skip their finished points.
 5. Before the run: --collect on a folder without sweep.json is refused (exit
-   2) and --submit without --slurm too.
+   2), --submit without --slurm too, and a partition that would break the
+   script's #SBATCH line.
 Every daemon is stopped and the folder removed at the end.
 """
 import os
@@ -76,6 +77,10 @@ rc, _, err = ctx.run(["sweep", "--collect", base])
 T.check(rc == 2 and "sweep.json is missing" in err, f"--collect without sweep.json refused (rc {rc})")
 rc, _, err = ctx.run(["sweep", T.TINY_BLENDER, "--vary", "fill.seed=1", "--out", ctx.path("x"), "--submit"])
 T.check(rc == 2 and "--submit goes with --slurm" in err, f"--submit without --slurm refused (rc {rc})")
+rc, _, err = ctx.run(["sweep", T.TINY_BLENDER, "--vary", "fill.seed=1", "--out", ctx.path("x"), "--slurm",
+                      "--slurm-partition", "gpu\n#SBATCH --wrap=x"])
+T.check(rc == 2 and "--slurm-partition" in err and not os.path.exists(ctx.path("x")),
+        f"a partition with a line break refused, nothing made (rc {rc})")
 
 # 1. the cluster
 if os.geteuid() != 0:
