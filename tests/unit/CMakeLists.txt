@@ -16,7 +16,8 @@ tumble_host_only(${config_test_sources})
 set(run_test_sources
   event_schedule_test.cpp
   run_phase_test.cpp
-  case_diff_test.cpp)
+  case_diff_test.cpp
+  sweep_slots_test.cpp)
 target_sources(tumble_tests PRIVATE ${run_test_sources})
 tumble_host_only(${run_test_sources})
 
