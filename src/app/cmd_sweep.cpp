@@ -474,8 +474,10 @@ int run_sweep(const CommonOptions& common) {
   if (!failures.empty()) {
     std::string list;
     for (const auto& f : failures) list += (list.empty() ? "" : "; ") + f;
-    throw RunAborted(std::to_string(failures.size()) + " point(s) of the sweep failed: " + list +
-                     ". The others are in the summary; the same command resumes the failed ones from their checkpoints");
+    throw RunAborted(std::to_string(failures.size()) + " point(s) of the sweep " +
+                     (interrupted() ? "stopped or failed" : "failed") + ": " + list +
+                     ". The finished ones are in the summary; the same command resumes the others from their "
+                     "checkpoints");
   }
   return 0;
 }

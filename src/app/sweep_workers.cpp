@@ -170,8 +170,9 @@ std::vector<WorkerResult> run_workers(const std::vector<WorkerJob>& jobs, const 
       r.reason = WIFSIGNALED(status) ? signal_text(WTERMSIG(status))
                                      : "exit code " + std::to_string(WEXITSTATUS(status)) + ": " +
                                            last_line(jobs[j].log_path);
-      std::fprintf(stderr, "tumble sweep: %s failed: %s (log %s)\n", r.name.c_str(), r.reason.c_str(),
-                   jobs[j].log_path.c_str());
+      if (stopping) r.reason = "stopped by the interrupt, " + r.reason;
+      std::fprintf(stderr, "tumble sweep: %s %s: %s (log %s)\n", r.name.c_str(), stopping ? "stopped" : "failed",
+                   r.reason.c_str(), jobs[j].log_path.c_str());
     }
   }
   for (std::size_t j = next; j < jobs.size(); ++j) results[j] = {jobs[j].name, false, "not started (interrupted)"};

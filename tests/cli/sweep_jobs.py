@@ -18,6 +18,9 @@ was never interrupted.
    byte-for-byte the reference's.
 4. --jobs 3 on 2 threads makes 2 workers; --devices without CUDA is refused
    (exit 2) before anything runs.
+5. SIGTERM to the sweep once both workers have checkpointed: it waits for
+   them (they checkpoint and stop), writes the summary and exits 3; the
+   same command resumes both and ends with the reference's summary.
 """
 import os
 import signal
@@ -96,6 +99,40 @@ for name in names:
         a, b = os.path.join(par, name, table), os.path.join(ref, name, table)
         same = os.path.isfile(a) and os.path.isfile(b) and T.sha256(a) == T.sha256(b)
         T.check(same, f"{name}/{table} is byte-for-byte the reference's")
+
+# 5. SIGTERM to the sweep itself (a scheduler's limit, `kill`): no new point
+# starts, the running workers are told to stop, checkpoint, and the summary
+# is written; the same command resumes.
+term = ctx.path("terminated")
+cmd = ctx.tumble_cmd(common + ["--out", term, "--jobs", "2"], global_args=["--threads", "2"])
+print("$ " + " ".join(cmd) + "   # SIGTERM once both workers have a checkpoint")
+p = subprocess.Popen(cmd, cwd=ctx.work, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+err_lines = []
+reader = threading.Thread(target=lambda: err_lines.extend(iter(p.stderr.readline, "")), daemon=True)
+reader.start()
+deadline, sent = time.monotonic() + 400, False
+while p.poll() is None and time.monotonic() < deadline and not sent:
+    if all(os.path.exists(os.path.join(term, n, "checkpoint.h5")) for n in names):
+        p.send_signal(signal.SIGTERM)
+        sent = True
+    time.sleep(0.02)
+try:
+    rc = p.wait(timeout=300)
+except subprocess.TimeoutExpired:
+    p.kill()
+    T.fatal("the terminated sweep did not stop within 300 s")
+reader.join(5)
+err = "".join(err_lines)
+print("  [stderr]\n" + "\n".join("    " + l for l in err.strip().splitlines()[-8:]))
+unfinished = [n for n in names if not os.path.exists(os.path.join(term, n, "DONE"))]
+T.check(sent, "SIGTERM sent while both workers ran")
+T.check(rc == 3 and "waiting for" in err, f"the terminated sweep waited for its workers and exits 3 ({rc})")
+T.check(unfinished and all(os.path.isfile(os.path.join(term, n, "checkpoint.h5")) for n in unfinished),
+        f"the stopped points {unfinished} kept their checkpoints")
+T.check(os.path.isfile(os.path.join(term, "summary.csv")), "the summary was written")
+rc, out, err = ctx.run(common + ["--out", term, "--jobs", "2"], global_args=["--threads", "2"])
+_, rows = T.read_csv(os.path.join(term, "summary.csv"))
+T.check(rc == 0 and strip(rows) == strip(ref_rows), f"resumed after SIGTERM: the reference's summary (rc {rc})")
 
 # 4. the workers never oversubscribe; --devices needs CUDA
 three = ctx.path("three")
