@@ -60,6 +60,15 @@ KOKKOS_INLINE_FUNCTION void log_no_contact(const Log& log, int row) {
   if (log.extent(0) != 0) log(row, ContactLogColumns::touching) = 0.0;
 }
 
+// The pair kernels without a log: a type of its own, so that the kernels of
+// a run that keeps none (every blender run) are compiled without the log's
+// stores (measured: with them inline the CPU pair kernel was 10 % slower
+// although they never ran; benchmarks/RESULTS.md).
+struct NoContactLog {};
+KOKKOS_INLINE_FUNCTION void log_contact(const NoContactLog&, int, const laws::ContactGeometry&,
+                                        const laws::ContactResponse&) {}
+KOKKOS_INLINE_FUNCTION void log_no_contact(const NoContactLog&, int) {}
+
 // The simulation's two logs: pairs by list entry, walls by i * walls + k.
 template <class Space>
 struct ContactLog {

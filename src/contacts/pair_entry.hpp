@@ -86,7 +86,6 @@ struct PairEntries {
   // results (contacts/neighbour_list.hpp).
   Kokkos::View<int*, Space> partner_off, partner_entry;
   typename NeighbourList<Space>::Results results;
-  ContactLogView<Space> log;  // per-entry results of this evaluation; empty: not kept
 };
 
 // The team policy of the GPU kernels that share a particle's list row among

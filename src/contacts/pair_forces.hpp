@@ -20,9 +20,9 @@ namespace tumble {
 
 // Deterministic mode: one kernel; each particle sums its own pairs in row
 // order, then its walls. One thread per particle (the CPU backends).
-template <class Space>
+template <class Space, class Log>
 void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntries<Space>& entries,
-                                  const WallContactSum<Space>& walls_of, Vec3 gravity, double dt) {
+                                  const WallContactSum<Space>& walls_of, Vec3 gravity, double dt, const Log& log) {
   const PairEntries<Space> e = entries;  // captured by value (CUDA lambdas)
   Kokkos::parallel_for(
       "tumble::Contacts::forces", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
@@ -35,7 +35,7 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
           PartnerRecord other;
           laws::ContactGeometry g;
           laws::ContactResponse r;
-          if (!evaluate_entry(p, self, e.part(k), e.hist, e.log, e.params, e.nm, k, dt, other, g, r)) continue;
+          if (!evaluate_entry(p, self, e.part(k), e.hist, log, e.params, e.nm, k, dt, other, g, r)) continue;
           f += r.force;
           t += r.torque;
           roll += r.rolling;
@@ -53,9 +53,9 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
 // another. The summation order differs from the one-thread kernel's, so
 // CUDA and CPU results differ in the last bits (as they already do through
 // fused multiply-adds).
-template <class Space>
+template <class Space, class Log>
 void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const PairEntries<Space>& entries,
-                                        const WallContactSum<Space>& walls_of, Vec3 gravity, double dt) {
+                                        const WallContactSum<Space>& walls_of, Vec3 gravity, double dt, const Log& log) {
   const PairEntries<Space> e = entries;  // captured by value (CUDA lambdas)
   const int n = p.n;
   using Policy = Kokkos::TeamPolicy<Space>;
@@ -72,7 +72,7 @@ void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const Pai
               PartnerRecord other;
               laws::ContactGeometry g;
               laws::ContactResponse r;
-              if (!evaluate_entry(p, self, e.part(k), e.hist, e.log, e.params, e.nm, k, dt, other, g, r)) return;
+              if (!evaluate_entry(p, self, e.part(k), e.hist, log, e.params, e.nm, k, dt, other, g, r)) return;
               sum.force += r.force;
               sum.torque += r.torque;
               sum.rolling += r.rolling;
@@ -87,9 +87,9 @@ void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const Pai
 // Atomic mode: gravity and walls first, then every pair once from its row
 // of the half list (the lower index), scattered to both particles with
 // atomic adds.
-template <class Space>
+template <class Space, class Log>
 void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Space>& entries,
-                           const WallContactSum<Space>& walls_of, Vec3 gravity, double dt) {
+                           const WallContactSum<Space>& walls_of, Vec3 gravity, double dt, const Log& log) {
   const PairEntries<Space> e = entries;  // captured by value (CUDA lambdas)
   Kokkos::parallel_for(
       "tumble::Contacts::forces_init", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
@@ -107,7 +107,7 @@ void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Spac
           PartnerRecord other;
           laws::ContactGeometry g;
           laws::ContactResponse r;
-          if (!evaluate_entry(p, self, j, e.hist, e.log, e.params, e.nm, k, dt, other, g, r)) continue;
+          if (!evaluate_entry(p, self, j, e.hist, log, e.params, e.nm, k, dt, other, g, r)) continue;
           const laws::PairParams& pp = e.params(self.material * e.nm + other.material);
           f += r.force;
           t += r.torque;
@@ -143,15 +143,22 @@ void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<S
   const PairEntries<Space> entries{list.stale,        list.offsets,         list.partners,
                                    list.history,      table.params,         table.materials,
                                    lanes,             list.partner_offsets, list.partner_entries,
-                                   list.results,      log.pairs};
-  if (mode == Accumulation::deterministic && list.half)
-    contact_forces_half(p, entries, walls_of, gravity, dt);
-  else if (mode == Accumulation::deterministic && lanes > 1)
-    contact_forces_deterministic_lanes(p, entries, walls_of, gravity, dt);
-  else if (mode == Accumulation::deterministic)
-    contact_forces_deterministic(p, entries, walls_of, gravity, dt);
+                                   list.results};
+  // The logged kernels only where a log is kept (contacts/contact_log.hpp).
+  auto evaluate = [&](const auto& pair_log) {
+    if (mode == Accumulation::deterministic && list.half)
+      contact_forces_half(p, entries, walls_of, gravity, dt, pair_log);
+    else if (mode == Accumulation::deterministic && lanes > 1)
+      contact_forces_deterministic_lanes(p, entries, walls_of, gravity, dt, pair_log);
+    else if (mode == Accumulation::deterministic)
+      contact_forces_deterministic(p, entries, walls_of, gravity, dt, pair_log);
+    else
+      contact_forces_atomic(p, entries, walls_of, gravity, dt, pair_log);
+  };
+  if (log.pairs.extent(0) > 0)
+    evaluate(log.pairs);
   else
-    contact_forces_atomic(p, entries, walls_of, gravity, dt);
+    evaluate(NoContactLog{});
 }
 
 }  // namespace tumble

@@ -26,14 +26,14 @@ namespace tumble {
 
 // Entry e of row `self`: the law, the history and the entry's results (zero
 // when the pair does not touch).
-template <class Space>
-KOKKOS_INLINE_FUNCTION void pair_result(const ParticleState<Space>& p, const PairEntries<Space>& en,
+template <class Space, class Log>
+KOKKOS_INLINE_FUNCTION void pair_result(const ParticleState<Space>& p, const PairEntries<Space>& en, const Log& log,
                                         const PartnerRecord& self, int e, double dt) {
   PartnerRecord other;
   laws::ContactGeometry g;
   laws::ContactResponse r;
   const auto& out = en.results;
-  if (!evaluate_entry(p, self, en.part(e), en.hist, en.log, en.params, en.nm, e, dt, other, g, r)) {
+  if (!evaluate_entry(p, self, en.part(e), en.hist, log, en.params, en.nm, e, dt, other, g, r)) {
     for (int k = 0; k < 7; ++k) out(e, k) = 0.0;
     return;
   }
@@ -57,9 +57,9 @@ KOKKOS_INLINE_FUNCTION void add_share(const Results& res, int e, double sign, Pa
   sum.rolling += res(e, 6);
 }
 
-template <class Space>
+template <class Space, class Log>
 void contact_forces_half(const ParticleState<Space>& p, const PairEntries<Space>& entries,
-                         const WallContactSum<Space>& walls_of, Vec3 gravity, double dt) {
+                         const WallContactSum<Space>& walls_of, Vec3 gravity, double dt, const Log& log) {
   const PairEntries<Space> e = entries;  // captured by value (CUDA lambdas)
   const int n = p.n;
   if (e.lanes <= 1) {
@@ -68,7 +68,7 @@ void contact_forces_half(const ParticleState<Space>& p, const PairEntries<Space>
         "tumble::Contacts::pair_results", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
           if (e.stale() != 0) return;
           const PartnerRecord self = load_partner(p, i);
-          for (int k = e.off(i); k < e.off(i + 1); ++k) pair_result(p, e, self, k, dt);
+          for (int k = e.off(i); k < e.off(i + 1); ++k) pair_result(p, e, log, self, k, dt);
         });
     Kokkos::parallel_for(
         "tumble::Contacts::gather", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
@@ -93,7 +93,7 @@ void contact_forces_half(const ParticleState<Space>& p, const PairEntries<Space>
         if (i >= n || e.stale() != 0) return;
         const PartnerRecord self = load_partner(p, i);
         Kokkos::parallel_for(Kokkos::ThreadVectorRange(m, e.off(i), e.off(i + 1)),
-                             [&](int k) { pair_result(p, e, self, k, dt); });
+                             [&](int k) { pair_result(p, e, log, self, k, dt); });
       });
   Kokkos::parallel_for(
       "tumble::Contacts::gather_lanes", policy, KOKKOS_LAMBDA(const typename Policy::member_type& m) {
