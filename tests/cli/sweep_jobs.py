@@ -31,6 +31,31 @@ import time
 import clitest as T
 
 ctx = T.Context()
+
+
+def start_sweep(cmd, note=""):
+    """Starts a sweep in the background; its stderr lines collect in a list
+    as they come (read by a thread, so a full pipe never blocks it)."""
+    print("$ " + " ".join(cmd) + note)
+    p = subprocess.Popen(cmd, cwd=ctx.work, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    lines = []
+    reader = threading.Thread(target=lambda: lines.extend(iter(p.stderr.readline, "")), daemon=True)
+    reader.start()
+    return p, lines, reader
+
+
+def finish_sweep(p, lines, reader, timeout, what):
+    """Waits for the sweep; returns (exit code, its stderr)."""
+    try:
+        rc = p.wait(timeout=timeout)
+    except subprocess.TimeoutExpired:
+        p.kill()
+        T.fatal(f"{what} did not end within {timeout} s")
+    reader.join(5)
+    err = "".join(lines)
+    print("  [stderr]\n" + "\n".join("    " + l for l in err.strip().splitlines()[-12:]))
+    return rc, err
+
 values = ["1", "2"]
 names = [f"fill.seed_{v}" for v in values]
 common = ["sweep", T.TINY_BLENDER, "--vary", "fill.seed=" + ",".join(values), "--set", "blender.revolutions=1",
@@ -45,14 +70,7 @@ T.check(len(ref_rows) == 2, f"reference summary has 2 rows ({len(ref_rows)})")
 
 # 2. two workers, one killed after its first checkpoint
 par = ctx.path("parallel")
-cmd = ctx.tumble_cmd(common + ["--out", par, "--jobs", "2"], global_args=["--threads", "2"])
-print("$ " + " ".join(cmd))
-p = subprocess.Popen(cmd, cwd=ctx.work, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-err_lines, out_text = [], []
-reader = threading.Thread(target=lambda: err_lines.extend(iter(p.stderr.readline, "")), daemon=True)
-reader.start()
-out_reader = threading.Thread(target=lambda: out_text.append(p.stdout.read()), daemon=True)
-out_reader.start()
+p, err_lines, reader = start_sweep(ctx.tumble_cmd(common + ["--out", par, "--jobs", "2"], global_args=["--threads", "2"]))
 victim = names[1]
 checkpoint = os.path.join(par, victim, "checkpoint.h5")
 killed_pid, deadline = None, time.monotonic() + 400
@@ -63,15 +81,7 @@ while p.poll() is None and time.monotonic() < deadline and killed_pid is None:
         killed_pid = pid
         print(f"  killed the worker of {victim} (pid {pid}) after its first checkpoint")
     time.sleep(0.02)
-try:
-    rc = p.wait(timeout=400)
-except subprocess.TimeoutExpired:
-    p.kill()
-    T.fatal("the sweep with --jobs 2 did not end within 400 s")
-reader.join(5)
-out_reader.join(5)
-err = "".join(err_lines)
-print("  [stderr]\n" + "\n".join("    " + l for l in err.strip().splitlines()[-12:]))
+rc, err = finish_sweep(p, err_lines, reader, 400, "the sweep with --jobs 2")
 T.check(killed_pid is not None, f"the worker of {victim} was found and killed mid-run")
 T.check("2 worker(s) on openmp, each on 1 thread" in err, "2 workers of 1 thread each on 2 threads")
 T.check(rc == 3, f"a sweep with a killed point exits with 3 ({rc})")
@@ -104,26 +114,15 @@ for name in names:
 # starts, the running workers are told to stop, checkpoint, and the summary
 # is written; the same command resumes.
 term = ctx.path("terminated")
-cmd = ctx.tumble_cmd(common + ["--out", term, "--jobs", "2"], global_args=["--threads", "2"])
-print("$ " + " ".join(cmd) + "   # SIGTERM once both workers have a checkpoint")
-p = subprocess.Popen(cmd, cwd=ctx.work, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
-err_lines = []
-reader = threading.Thread(target=lambda: err_lines.extend(iter(p.stderr.readline, "")), daemon=True)
-reader.start()
+p, err_lines, reader = start_sweep(ctx.tumble_cmd(common + ["--out", term, "--jobs", "2"], global_args=["--threads", "2"]),
+                                  "   # SIGTERM once both workers have a checkpoint")
 deadline, sent = time.monotonic() + 400, False
 while p.poll() is None and time.monotonic() < deadline and not sent:
     if all(os.path.exists(os.path.join(term, n, "checkpoint.h5")) for n in names):
         p.send_signal(signal.SIGTERM)
         sent = True
     time.sleep(0.02)
-try:
-    rc = p.wait(timeout=300)
-except subprocess.TimeoutExpired:
-    p.kill()
-    T.fatal("the terminated sweep did not stop within 300 s")
-reader.join(5)
-err = "".join(err_lines)
-print("  [stderr]\n" + "\n".join("    " + l for l in err.strip().splitlines()[-8:]))
+rc, err = finish_sweep(p, err_lines, reader, 300, "the terminated sweep")
 unfinished = [n for n in names if not os.path.exists(os.path.join(term, n, "DONE"))]
 T.check(sent, "SIGTERM sent while both workers ran")
 T.check(rc == 3 and "waiting for" in err, f"the terminated sweep waited for its workers and exits 3 ({rc})")
