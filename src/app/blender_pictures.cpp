@@ -9,11 +9,12 @@
 #include "analysis/pattern_picture.hpp"
 #include "analysis/section_outline.hpp"
 #include "geometry/exact_surfaces.hpp"
+#include "geometry/vessel.hpp"
 
 namespace tumble::app {
 
 std::vector<BodySurface> body_surfaces(const config::BlenderConfig& b) {
-  std::vector<BodySurface> out{{"vessel", geometry::tote_surface(b.tote)}};
+  std::vector<BodySurface> out{{"vessel", geometry::vessel_surface(b.vessel)}};
   if (b.baffle_enabled) out.push_back({"baffle", geometry::baffle_surface(b.baffle)});
   return out;
 }
@@ -26,9 +27,7 @@ std::vector<double> picture_revolutions(const config::BlenderConfig& b) {
   return kept;
 }
 
-double picture_extent(const geometry::ToteParams& tote) {
-  return 1.25 * std::sqrt(2.0) * std::max(tote.bin_width, tote.bin_height + tote.hopper_height);
-}
+double picture_extent(const config::BlenderConfig& b) { return geometry::picture_extent(b.vessel, b.axis_z()); }
 
 namespace {
 
@@ -40,7 +39,7 @@ constexpr std::uint8_t kBaffleColour[3] = {20, 20, 20};
 // 600 px a side; particles of the mean diameter where radii are missing; a
 // slab 1.5 diameters thick, so a slice shows about one layer of particles.
 analysis::SliceSpec slice_spec(analysis::SliceKind kind, const config::BlenderConfig& b) {
-  const double extent = picture_extent(b.tote);
+  const double extent = picture_extent(b);
   analysis::SliceSpec s;
   s.kind = kind;
   s.half_thickness = 0.75 * b.diameter;

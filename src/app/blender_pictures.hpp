@@ -1,7 +1,7 @@
 // app/blender_pictures: the radial and axial pattern pictures of a blender
 // run (SPEC.md section 5): at which revolutions they are taken, how they
 // are framed (one square view, the same for every picture of a run, wide
-// enough for the whole tote at any orientation) and labelled (the run, the
+// enough for the whole vessel at any orientation) and labelled (the run, the
 // revolution and time, the plane, the vessel and baffle outline in it, a
 // scale bar, the species colours). The drawing itself is analysis/
 // pattern_picture's, section_outline's and pattern_figure's. Host only.
@@ -28,10 +28,11 @@ std::vector<BodySurface> body_surfaces(const config::BlenderConfig& b);
 // The case's pictures_at, or {0, half-way, end} when it lists none.
 std::vector<double> picture_revolutions(const config::BlenderConfig& b);
 
-// Side of the square view, m: the tote's larger section (bin width, or bin
-// plus hopper height) times sqrt(2), the longest it can show when turned,
-// with a 25 % margin.
-double picture_extent(const geometry::ToteParams& tote);
+// Side of the square view, m (geometry::picture_extent): for the tote its
+// larger section (bin width, or bin plus hopper height) times sqrt(2), the
+// longest it can show when turned, with a 25 % margin; for another vessel
+// twice its box's farthest corner from the axis centre, with 25 %.
+double picture_extent(const config::BlenderConfig& b);
 
 // What the pictures say besides the beads.
 struct PictureLabels {

@@ -55,7 +55,7 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
   const auto& b = *c.blender;
   const double h = grid_spacing(c);
   {
-    double bytes = grid_host_bytes(geometry::tote_bounds(b.tote), h, 5 * h);
+    double bytes = grid_host_bytes(geometry::vessel_bounds(b.vessel), h, 5 * h);
     if (b.baffle_enabled)
       bytes += grid_host_bytes(geometry::baffle_bounds(b.baffle), h, 2.0 * b.diameter * (1.0 + b.polydispersity) + 3 * h);
     require_memory(bytes, c.sources("grid.spacing") + ": the signed-distance grids at " + format_mm(h),
@@ -64,7 +64,7 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
   VesselGrids out;
   // The tote walls and the baffle are separate walls, each with its own
   // contact: a particle in the gap between a blade end and a wall touches both.
-  const geometry::SolidPtr walls = geometry::make_tote_walls(b.tote);
+  const geometry::SolidPtr walls = geometry::make_vessel_walls(b.vessel);
   const auto note = [&](const char* what, const geometry::CachedGrid& g) {
     if (!g.rejected.empty()) out.cache_notes.push_back(std::string(what) + " grid: cache file not used (" + g.rejected + ")");
     const std::string size = format_number("%.1f", geometry::memory_bytes(g.grid) / 1048576.0) + " MiB in memory";
@@ -75,8 +75,8 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
                                 " (" + size + ")");
   };
   geometry::CachedGrid vessel =
-      geometry::load_or_build_cached(b.grid_cache, "vessel\n" + geometry::canonical_text(b.tote), h, [&] {
-        return geometry::voxelise(*walls, geometry::tote_bounds(b.tote), h, 5 * h);
+      geometry::load_or_build_cached(b.grid_cache, "vessel\n" + geometry::canonical_text(b.vessel), h, [&] {
+        return geometry::voxelise(*walls, geometry::vessel_bounds(b.vessel), h, 5 * h);
       });
   note("vessel", vessel);
   out.vessel = std::move(vessel.grid);
@@ -95,7 +95,9 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
     note("baffle", grid);
     out.baffle = std::move(grid.grid);
   }
-  out.closed_form_volume = geometry::vessel_volume_closed_form(b.tote, baffle);
+  // The baffle exists only in the Gallay tote (config refuses it elsewhere).
+  out.closed_form_volume = b.tote() ? geometry::vessel_volume_closed_form(*b.tote(), baffle)
+                                    : geometry::vessel_volume_closed_form(b.vessel);
   return out;
 }
 
@@ -114,7 +116,7 @@ void add_vessel_walls(const config::CaseConfig& c, BlenderWorld& world, std::vec
     // contacts come from the exact face planes (every face a particle
     // touches, in edges and corners too).
     int face = 0;
-    for (const geometry::FacePlane& f : geometry::tote_face_planes(c.blender->tote))
+    for (const geometry::FacePlane& f : *geometry::vessel_face_planes(c.blender->vessel))  // the reader allows planes only where they exist
       world.model.walls.push_back(rotating_plane_wall(f, "vessel face " + std::to_string(face++), wall_material));
   } else {
     world.model.walls.push_back(rotating_grid_wall(grids.vessel, "vessel", wall_material, true));
@@ -152,7 +154,7 @@ struct Site {
 std::vector<Site> lattice_sites(const config::BlenderConfig& b, const VesselGrids& grids, long wanted) {
   const double d = b.diameter, d_max = d * (1.0 + b.polydispersity);
   const double pitch = 1.08 * d_max;
-  const geometry::BoundingBox box = geometry::tote_bounds(b.tote);
+  const geometry::BoundingBox box = geometry::vessel_bounds(b.vessel);
   std::vector<Site> sites;
   for (double z = box.lo.z() + 0.5 * pitch; z < box.hi.z(); z += pitch)
     for (double y = box.lo.y() + 0.5 * pitch; y < box.hi.y(); y += pitch)
@@ -287,10 +289,10 @@ AnalysisFrame analysis_frame(const config::CaseConfig& c) {
   const auto& b = *c.blender;
   AnalysisFrame f;
   f.axis = rotation_axis(b);
-  f.centre = Vec3{0.0, 0.0, b.axis_height ? *b.axis_height : 0.5 * b.tote.bin_height};
+  f.centre = Vec3{0.0, 0.0, b.axis_z()};
   f.cell_size = b.cell_size > 0 ? b.cell_size : 5.0 * b.diameter;
   f.min_particles = b.min_particles;
-  const geometry::BoundingBox box = geometry::tote_bounds(b.tote);
+  const geometry::BoundingBox box = geometry::vessel_bounds(b.vessel);
   f.origin = {box.lo.x(), box.lo.y(), box.lo.z()};
   return f;
 }

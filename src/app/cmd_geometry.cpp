@@ -81,7 +81,7 @@ int run_geometry() {
     if (!why.empty() && unlabelled.empty()) unlabelled = why;
   };
   const char* names[3] = {"x", "y", "z"};
-  const double centre_z = c.blender->axis_height ? *c.blender->axis_height : 0.5 * c.blender->tote.bin_height;
+  const double centre_z = c.blender->axis_z();
   for (int a = 0; a < 3; ++a) slice(g.vessel, "vessel", a, a == 2 ? centre_z : 0.0, std::string("vessel_slice_") + names[a] + ".png", 2);
   if (g.has_baffle) {
     std::printf("baffle: %.2f cm3 of material from the grid\n", baffle * 1e6);

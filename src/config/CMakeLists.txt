@@ -11,6 +11,7 @@ set(config_sources
   case_simulation.cpp
   case_bodies.cpp
   case_blender.cpp
+  case_vessel.cpp
   placement_checks.cpp
   model_builder.cpp
   case_diff.cpp

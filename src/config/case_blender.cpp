@@ -11,44 +11,36 @@
 namespace tumble::config::detail {
 namespace {
 
-// Re-words a geometry validator's error with the case location.
-template <class F>
-void checked_by_geometry(const Section& s, F&& check) {
-  try {
-    check();
-  } catch (const InputError& e) {
-    std::string msg = e.what();
-    const std::string prefix = "geometry: ";
-    if (msg.rfind(prefix, 0) == 0) msg = msg.substr(prefix.size());
-    s.fail(msg);
-  }
-}
-
-void read_vessel(const Section& b, BlenderConfig& bc, const CaseConfig& c) {
-  geometry::ToteParams& t = bc.tote;
-  t.bin_width = b.number("bin_width", t.bin_width, Range::above(0));
-  t.bin_height = b.number("bin_height", t.bin_height, Range::above(0));
-  t.hopper_height = b.number("hopper_height", t.hopper_height, Range::above(0));
-  t.outlet_width = b.number("outlet_width", t.outlet_width, Range::above(0));
-  if (t.outlet_width > t.bin_width)
-    b.fail("outlet_width", "must be <= bin_width (" + format_number(t.bin_width) + " m): the hopper narrows downwards");
-  checked_by_geometry(b, [&] { geometry::validate(t); });
-  bc.axis_offset_deg = b.number("axis_offset_deg", bc.axis_offset_deg, Range::closed(-180, 180));
-  bc.axis_height = b.optional_number("axis_height", Range::open(-t.hopper_height, t.bin_height));
+// The rotation and the walls' material; the vessel itself is read_vessel's.
+void read_drive(const Section& b, BlenderConfig& bc, const CaseConfig& c) {
+  const geometry::BoundingBox box = geometry::vessel_bounds(bc.vessel);
+  bc.axis_offset_deg = b.number("axis_offset_deg", geometry::default_axis(bc.vessel).offset_deg, Range::closed(-180, 180));
+  bc.axis_height = b.optional_number("axis_height", Range::open(box.lo.z(), box.hi.z()));
   bc.rpm = b.number("rpm", bc.rpm, Range::above(0));
   bc.ramp_time = b.number("ramp_time", bc.ramp_time, Range::at_least(0));
   bc.revolutions = b.number("revolutions", bc.revolutions, Range::above(0));
   bc.wall_material = b.required_string("wall_material");
   bc.wall_material_index = resolve_material(b, "wall_material", c);
   bc.vessel_walls = b.choice("vessel_walls", bc.vessel_walls, {"grid", "planes"});
+  if (bc.vessel_walls == "planes" && !geometry::vessel_face_planes(bc.vessel))
+    b.fail("vessel_walls", "\"planes\" needs a vessel made of flat faces: only the Gallay tote has its exact face planes; "
+                           "[vessel] type = \"" + geometry::vessel_type(bc.vessel) + "\" takes \"grid\"");
 }
 
 void read_baffle(const Section& root, BlenderConfig& bc, const Section& blender) {
   geometry::BaffleParams& p = bc.baffle;
-  p = geometry::default_baffle_for(bc.tote);
+  // The baffle is designed for the Gallay tote: another vessel has none
+  // unless asked, and asking is refused below. Its keys are still read
+  // against the default tote, so a typo is found.
+  const geometry::ToteParams tote = bc.tote() ? *bc.tote() : geometry::ToteParams{};
+  p = geometry::default_baffle_for(tote);
+  bc.baffle_enabled = bc.tote() != nullptr;
   const auto s = root.table("baffle");
   if (s) {
     bc.baffle_enabled = s->boolean("enabled", true);
+    if (bc.baffle_enabled && !bc.tote())
+      s->fail("enabled", "the baffle is designed for the Gallay tote and has no fit check for [vessel] type = \"" +
+                             geometry::vessel_type(bc.vessel) + "\": set enabled = false or remove [baffle]");
     p.n_blades = static_cast<int>(s->integer("blades", p.n_blades, 1, 64));
     p.blade_width = s->number("blade_width", p.blade_width, Range::above(0));
     p.blade_thickness = s->number("blade_thickness", p.blade_thickness, Range::above(0));
@@ -56,13 +48,13 @@ void read_baffle(const Section& root, BlenderConfig& bc, const Section& blender)
     p.blade_offset = s->number("blade_offset", p.blade_offset);
     p.shaft_diameter = s->number("shaft_diameter", p.shaft_diameter, Range::above(0));
     p.shaft_centre.z() = s->number("shaft_height", p.shaft_centre.z(),
-                                   Range::open(-bc.tote.hopper_height, bc.tote.bin_height));
+                                   Range::open(-tote.hopper_height, tote.bin_height));
     p.phase_deg = s->number("phase_deg", p.phase_deg);
     bc.baffle_walls = s->choice("walls", bc.baffle_walls, {"grid", "solids"});
   }
   // A disabled baffle's keys are still read (and range-checked) so that
   // switching it on later cannot reveal a typo.
-  if (bc.baffle_enabled) checked_by_geometry(s ? *s : blender, [&] { geometry::validate_fits(p, bc.tote); });
+  if (bc.baffle_enabled) checked_by_geometry(s ? *s : blender, [&] { geometry::validate_fits(p, tote); });
 }
 
 void read_fill(const Section& root, BlenderConfig& bc, CaseConfig& c) {
@@ -112,7 +104,8 @@ void read_blender(const Section& root, CaseConfig& c) {
   const std::optional<Section> b = root.table("blender");
   BlenderConfig bc;
   bc.grid_cache = default_grid_cache_dir();
-  read_vessel(*b, bc, c);
+  read_vessel(root, *b, bc, c);
+  read_drive(*b, bc, c);
   read_baffle(root, bc, *b);
   if (const auto g = root.table("grid")) {
     bc.grid_spacing = g->number("spacing", bc.grid_spacing, Range::at_least(0));
@@ -120,6 +113,11 @@ void read_blender(const Section& root, CaseConfig& c) {
     bc.grid_cache = g->string("cache_dir", bc.grid_cache);
   }
   read_fill(root, bc, c);
+  {
+    // The grid spacing a run will use (app/blender_setup: half the smallest radius by default).
+    const double h = bc.grid_spacing > 0 ? bc.grid_spacing : 0.25 * bc.diameter * (1.0 - bc.polydispersity);
+    check_vessel_mesh(root, bc, h, c);
+  }
   read_analysis(root, bc);
   c.blender = std::move(bc);
 }

@@ -12,6 +12,7 @@
 #include "core/vec3.hpp"
 #include "geometry/baffle.hpp"
 #include "geometry/tote_blender.hpp"
+#include "geometry/vessel.hpp"
 #include "model/model.hpp"
 #include "laws/pair_params.hpp"
 #include "particles/particle_spec.hpp"
@@ -65,9 +66,19 @@ struct SourceMap {
 };
 
 struct BlenderConfig {
-  geometry::ToteParams tote;                // [blender] bin_width, bin_height, hopper_height, outlet_width
-  double axis_offset_deg = 30;              // rotation axis turned about z from the x axis
-  std::optional<double> axis_height;        // body-frame z of the axis; default: half the bin height
+  // [vessel] type and its keys; a Gallay tote by default, whose four keys
+  // may also stand in [blender] (bin_width, bin_height, hopper_height,
+  // outlet_width), as before [vessel] existed.
+  geometry::VesselParams vessel = geometry::ToteParams{};
+  // Rotation axis turned about z from the x axis; the reader puts the
+  // vessel's default here when the case gives none (30 for the totes, 0 for
+  // the others: geometry::default_axis).
+  double axis_offset_deg = 30;
+  std::optional<double> axis_height;        // body-frame z of the axis; absent: the vessel's default (axis_z())
+  double axis_z() const { return axis_height ? *axis_height : geometry::default_axis(vessel).height; }
+  // The Gallay tote, or null for another vessel (the baffle and the face
+  // planes exist only for it).
+  const geometry::ToteParams* tote() const { return std::get_if<geometry::ToteParams>(&vessel); }
   double rpm = 10;
   double ramp_time = 0.5;                   // s, linear spin-up from rest
   double revolutions = 5;
@@ -85,7 +96,7 @@ struct BlenderConfig {
   // and the shaft a cylinder, exact: a particle in the junction of a blade
   // and the shaft, or between two blades, feels every surface it touches).
   std::string baffle_walls = "grid";
-  geometry::BaffleParams baffle;            // defaults: default_baffle_for(tote); validated with validate_fits
+  geometry::BaffleParams baffle;            // defaults: default_baffle_for(tote); validated with validate_fits (Gallay tote only)
 
   double grid_spacing = 0;                  // [grid] spacing, m; 0 -> half the smallest particle radius
   std::string grid_cache;                   // [grid] cache_dir; default: default_grid_cache_dir()

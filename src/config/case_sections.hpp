@@ -6,6 +6,7 @@
 
 #include "config/case_file.hpp"
 #include "config/case_reader.hpp"
+#include "core/error.hpp"
 
 namespace tumble::config::detail {
 
@@ -23,6 +24,28 @@ void read_particles(const Section& root, CaseConfig& c);     // [[particle]]
 void read_walls(const Section& root, CaseConfig& c);         // [[wall]]
 void read_blender(const Section& root, CaseConfig& c);       // [blender], [baffle], [grid], [fill], [analysis]
 void read_output(const Section& root, CaseConfig& c);        // [output]
+
+// [vessel] (or the Gallay tote's keys in [blender]) into bc.vessel, with the
+// vessel's default rotation axis; a mesh is read, placed and checked
+// (check_vessel_mesh, once the grid spacing is known).
+void read_vessel(const Section& root, const Section& blender, BlenderConfig& bc, CaseConfig& c);
+// The mesh vessel's checks against the grid spacing h (require_usable),
+// its warnings into c.warnings; nothing for a built-in vessel.
+void check_vessel_mesh(const Section& root, const BlenderConfig& bc, double h, CaseConfig& c);
+
+// Runs a geometry validator and re-words its error with the case location
+// of `s` (the "geometry: " prefix dropped).
+template <class F>
+void checked_by_geometry(const Section& s, F&& check) {
+  try {
+    check();
+  } catch (const InputError& e) {
+    std::string msg = e.what();
+    const std::string prefix = "geometry: ";
+    if (msg.rfind(prefix, 0) == 0) msg = msg.substr(prefix.size());
+    s.fail(msg);
+  }
+}
 
 // A table or key that belongs to the other kind of case is refused with a
 // message saying why, not as an unknown key.

@@ -19,3 +19,13 @@ set(geometry_sources
   slice_png.cpp)
 target_sources(tumble_host PRIVATE ${geometry_sources})
 tumble_host_only(${geometry_sources})
+# The vessels a blender case may turn (geometry/vessel.hpp), one file each.
+set(vessel_sources
+  solid_revolved.cpp
+  bohle_tote.cpp
+  v_blender.cpp
+  double_cone.cpp
+  drum.cpp
+  mesh_vessel.cpp)
+target_sources(tumble_host PRIVATE ${vessel_sources})
+tumble_host_only(${vessel_sources})

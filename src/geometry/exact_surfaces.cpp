@@ -4,12 +4,8 @@
 #include <stdexcept>
 
 namespace tumble::geometry {
-namespace {
-
 using V = Eigen::Vector3d;
 
-// Appends a convex planar polygon (vertices in order) as a triangle fan,
-// turned so that its normal points along `outward`.
 void add_polygon(SurfaceMesh& m, const std::vector<V>& poly, const V& outward) {
   const int base = static_cast<int>(m.vertices.size());
   for (const V& v : poly) m.vertices.push_back(v);
@@ -20,7 +16,6 @@ void add_polygon(SurfaceMesh& m, const std::vector<V>& poly, const V& outward) {
   }
 }
 
-// A box from its centre, three orthogonal unit axes and half sizes.
 void add_box(SurfaceMesh& m, const V& centre, const V axes[3], const double half[3]) {
   for (int a = 0; a < 3; ++a)
     for (int s = -1; s <= 1; s += 2) {
@@ -31,7 +26,36 @@ void add_box(SurfaceMesh& m, const V& centre, const V axes[3], const double half
     }
 }
 
-}  // namespace
+void add_revolved_surface(SurfaceMesh& m, const V& centre, const V& axis_in, const std::vector<Eigen::Vector2d>& profile,
+                          int segments) {
+  if (segments < 3) throw std::invalid_argument("add_revolved_surface: need at least 3 segments");
+  const V axis = axis_in.normalized();
+  const V e1 = axis.unitOrthogonal(), e2 = axis.cross(e1);
+  double twice_area = 0.0;
+  for (std::size_t i = 0, j = profile.size() - 1; i < profile.size(); j = i++)
+    twice_area += profile[j].x() * profile[i].y() - profile[i].x() * profile[j].y();
+  const double turn = twice_area > 0 ? 1.0 : -1.0;  // inside on the left of each edge when counter-clockwise
+  const auto point = [&](const Eigen::Vector2d& v, int k) {
+    const double t = 2.0 * M_PI * k / segments;
+    return V(centre + v.x() * (std::cos(t) * e1 + std::sin(t) * e2) + v.y() * axis);
+  };
+  for (std::size_t i = 0, j = profile.size() - 1; i < profile.size(); j = i++) {
+    const Eigen::Vector2d& a = profile[j];
+    const Eigen::Vector2d& b = profile[i];
+    if (a.x() == 0.0 && b.x() == 0.0) continue;
+    const Eigen::Vector2d e = b - a, in = turn * Eigen::Vector2d(-e.y(), e.x());
+    for (int k = 0; k < segments; ++k) {
+      const double t = 2.0 * M_PI * (k + 0.5) / segments;
+      const V hint = in.x() * (std::cos(t) * e1 + std::sin(t) * e2) + in.y() * axis;
+      std::vector<V> poly;
+      if (a.x() > 0.0) poly.push_back(point(a, k)), poly.push_back(point(a, k + 1));
+      else poly.push_back(point(a, 0));
+      if (b.x() > 0.0) poly.push_back(point(b, k + 1)), poly.push_back(point(b, k));
+      else poly.push_back(point(b, 0));
+      add_polygon(m, poly, hint);
+    }
+  }
+}
 
 SurfaceMesh tote_surface(const ToteParams& p) {
   SurfaceMesh m;

@@ -11,6 +11,20 @@
 
 namespace tumble::geometry {
 
+// Appends a convex planar polygon (vertices in order) as a triangle fan,
+// turned so that its normal points along `outward`.
+void add_polygon(SurfaceMesh& m, const std::vector<Eigen::Vector3d>& poly, const Eigen::Vector3d& outward);
+// A closed box from its centre, three orthogonal unit axes and half sizes,
+// counter-clockwise seen from outside.
+void add_box(SurfaceMesh& m, const Eigen::Vector3d& centre, const Eigen::Vector3d axes[3], const double half[3]);
+
+// The surface of revolution of `profile` ((rho, h) vertices, as for
+// make_revolved_polygon) about the axis through `centre`, each edge off the
+// axis a ring of `segments` quads (triangles where a vertex is on it), the
+// vertices on the true surface; normals point into the profile's inside.
+void add_revolved_surface(SurfaceMesh& m, const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
+                          const std::vector<Eigen::Vector2d>& profile, int segments);
+
 // The cavity's boundary, each triangle counter-clockwise seen from inside.
 SurfaceMesh tote_surface(const ToteParams& p);
 

@@ -84,6 +84,18 @@ SolidPtr make_convex_polyhedron(const std::vector<Eigen::Vector3d>& vertices,
 // polyhedron, so exact.
 SolidPtr make_square_frustum(double z_low, double half_low, double z_high, double half_high);
 
+// Solid of revolution about the axis through `centre` along `axis` (non-zero)
+// of a simple polygon `profile` in the meridian half-plane: each vertex is
+// (rho, h), rho >= 0 the distance from the axis, h the position along it.
+// Edges lying on the axis (rho = 0 at both ends) are not surfaces: they
+// close the profile through the solid's inside. Exact SDF: a point's nearest
+// surface point lies in its own meridian half-plane, so the distance is the
+// 2-D distance from (rho, h) to the profile's edges off the axis, signed by
+// the crossing test (negative inside). Convex or not: a cone, a frustum, a
+// double cone, or the region outside a hopper (geometry/bohle_tote).
+SolidPtr make_revolved_polygon(const Eigen::Vector3d& centre, const Eigen::Vector3d& axis,
+                               const std::vector<Eigen::Vector2d>& profile);
+
 // --- compositions (see the exactness table above) ---------------------------
 
 SolidPtr make_union(std::vector<SolidPtr> parts);

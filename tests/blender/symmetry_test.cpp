@@ -44,7 +44,7 @@ TEST_CASE("without offset and baffle the bed stays symmetric about the mid plane
   r.enabled = true;
   r.start_time = sim->time();
   sim->set_rotation(r);
-  const double width = c.blender->tote.bin_width;
+  const double width = c.blender->tote()->bin_width;  // the case is the Gallay tote
   double worst = 0, travel = 0;
   double y0 = 0, z0 = 0;
   bool first = true;

@@ -7,3 +7,7 @@ set(geometry_test_sources
   test_surface_export.cpp)
 target_sources(tumble_tests PRIVATE ${geometry_test_sources})
 tumble_host_only(${geometry_test_sources})
+# The built-in vessels against their closed forms.
+set(vessel_test_sources test_vessel_kinds.cpp)
+target_sources(tumble_tests PRIVATE ${vessel_test_sources})
+tumble_host_only(${vessel_test_sources})

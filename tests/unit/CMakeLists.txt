@@ -7,6 +7,7 @@ set(config_test_sources
   case_override_test.cpp
   case_model_test.cpp
   case_examples_test.cpp
+  case_vessel_test.cpp
   toml_library_test.cpp)
 target_sources(tumble_tests PRIVATE ${config_test_sources})
 tumble_host_only(${config_test_sources})

@@ -110,10 +110,11 @@ TEST_CASE("a blender case gets the assumed vessel, the study's baffle and the do
   REQUIRE(c.is_blender());
   const BlenderConfig& b = *c.blender;
   const geometry::ToteParams tote;
-  CHECK(b.tote.bin_width == tote.bin_width);
-  CHECK(b.tote.bin_height == tote.bin_height);
-  CHECK(b.tote.hopper_height == tote.hopper_height);
-  CHECK(b.tote.outlet_width == tote.outlet_width);
+  REQUIRE(b.tote());
+  CHECK(b.tote()->bin_width == tote.bin_width);
+  CHECK(b.tote()->bin_height == tote.bin_height);
+  CHECK(b.tote()->hopper_height == tote.hopper_height);
+  CHECK(b.tote()->outlet_width == tote.outlet_width);
   CHECK(b.axis_offset_deg == 30.0);
   CHECK_FALSE(b.axis_height);
   CHECK(b.rpm == 10.0);
@@ -156,7 +157,8 @@ TEST_CASE("a blender case reads its vessel, baffle, fill and analysis keys", "[c
   const CaseConfig c = read_case_text(text, "b.toml", {"blender.bin_width=0.3", "blender.axis_offset_deg=0",
                                                       "blender.rpm=14", "blender.revolutions=8"});
   const BlenderConfig& b = *c.blender;
-  CHECK(b.tote.bin_width == 0.3);
+  REQUIRE(b.tote());
+  CHECK(b.tote()->bin_width == 0.3);
   CHECK(b.axis_offset_deg == 0.0);
   CHECK(b.rpm == 14.0);
   CHECK(b.baffle.n_blades == 4);
