@@ -39,7 +39,8 @@ set(cli_tests
   interrupt_resume   interrupt_resume.py    600
   paraview_readers   paraview_readers.py    600
   checkpoint_fuzz    checkpoint_fuzz.py     1800
-  study_tiny         study_tiny.py          1800)
+  study_tiny         study_tiny.py          1800
+  vessel_cases       vessel_cases.py        600)
 
 list(LENGTH cli_tests cli_count)
 math(EXPR cli_last "${cli_count} - 1")
