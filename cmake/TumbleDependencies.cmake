@@ -27,6 +27,9 @@ tumble_require(tomlplusplus "apt-get install libtomlplusplus-dev" CONFIG)
 tumble_require(PNG "apt-get install libpng-dev")
 tumble_require(ZLIB "apt-get install zlib1g-dev")
 tumble_require(nlohmann_json "apt-get install nlohmann-json3-dev" 3.2 CONFIG)
+# Users' vessel and baffle meshes (STL, OBJ); linked to tumble_host only,
+# and only geometry/triangle_mesh.cpp includes its headers.
+tumble_require(assimp "apt-get install libassimp-dev" 5 CONFIG)
 tumble_require(OpenMP "apt-get install build-essential (g++ with OpenMP)")
 set(HDF5_PREFER_PARALLEL OFF)
 find_package(HDF5 COMPONENTS C QUIET)

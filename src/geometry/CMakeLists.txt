@@ -1,5 +1,6 @@
 # geometry: host-side solids (exact signed distances), the tote blender and
-# baffle shapes, voxelisation into signed-distance grids, the grid cache and
+# baffle shapes, users' triangle meshes (read through assimp) as solids,
+# voxelisation into signed-distance grids, the grid cache and
 # pictures of grids. Host only (Eigen, OpenMP; never Kokkos); the cache files
 # and slice PNGs go through io/ (array bundles, png_file). grid_sampling.hpp
 # is the one header device code includes.
@@ -16,9 +17,17 @@ set(geometry_sources
   zero_surface.cpp
   exact_surfaces.cpp
   stl_export.cpp
+  triangle_mesh.cpp
+  mesh_topology.cpp
+  mesh_check.cpp
+  mesh_tree.cpp
+  mesh_solid.cpp
   slice_png.cpp)
 target_sources(tumble_host PRIVATE ${geometry_sources})
 tumble_host_only(${geometry_sources})
+# assimp reads users' meshes (triangle_mesh.cpp). PRIVATE: its headers stay in
+# that one file; a static tumble_host still passes the library to the link.
+target_link_libraries(tumble_host PRIVATE assimp::assimp)
 # The vessels a blender case may turn (geometry/vessel.hpp), one file each.
 set(vessel_sources
   solid_revolved.cpp
