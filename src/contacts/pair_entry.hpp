@@ -121,15 +121,14 @@ struct PairTotal {
   }
 };
 
-// Particle i's load from its pair total, gravity and walls, stored. Walls
-// after pairs, summed apart and then added: the order of the separate pair
-// and wall kernels that one kernel replaced.
+// Particle i's load from its pair total, gravity and, when the case has
+// walls, its wall sum `s`, stored. Walls after pairs, summed apart and then
+// added: the order of the separate pair and wall kernels that one kernel
+// replaced (and nothing added without walls, so that a -0.0 stays -0.0).
 template <class Space>
-KOKKOS_INLINE_FUNCTION void store_total(const ParticleState<Space>& p, int i, Vec3 f, Vec3 t, double roll,
-                                        const WallContactSum<Space>& walls_of) {
-  if (walls_of.nw > 0) {
-    const WallSum s = walls_of(i);
-    walls_of.record(i, s);
+KOKKOS_INLINE_FUNCTION void store_sums(const ParticleState<Space>& p, int i, Vec3 f, Vec3 t, double roll,
+                                       const WallSum& s, bool walls) {
+  if (walls) {
     f = f + s.force;
     t = t + s.torque;
     roll += s.rolling;
@@ -137,6 +136,35 @@ KOKKOS_INLINE_FUNCTION void store_total(const ParticleState<Space>& p, int i, Ve
   store3(p.load, i, f);
   p.load(i, 3) = roll;
   store3(p.torque, i, t);
+}
+
+// The same with particle i's walls evaluated here, one after another (one
+// thread per particle).
+template <class Space>
+KOKKOS_INLINE_FUNCTION void store_total(const ParticleState<Space>& p, int i, Vec3 f, Vec3 t, double roll,
+                                        const WallContactSum<Space>& walls_of) {
+  store_sums(p, i, f, t, roll, walls_of.nw > 0 ? walls_of(i) : WallSum{}, walls_of.nw > 0);
+}
+
+// Particle i's walls shared by the vector lanes of team member m (wall k
+// to one lane, joined by Kokkos' fixed shuffle tree, so the result does not
+// depend on scheduling), the mask and drive torque stored by one lane. Why:
+// evaluated by one lane, as before, the study's 11 walls kept the particle's
+// other lanes idle, and the walls cost more inside the contact kernel than
+// alone (2026-12-17: contacts 168 us a step against pairs alone 115 plus
+// walls alone 39, on an H200). Every lane gets the sum.
+template <class Space, class Member>
+KOKKOS_INLINE_FUNCTION WallSum walls_on_lanes(const Member& m, const WallContactSum<Space>& walls_of, int i) {
+  WallSum total;
+  if (walls_of.nw == 0) return total;
+  const std::uint32_t was = walls_of.touched_before(i);
+  const Vec3 xi = load3(walls_of.p.pos, i);
+  const double r = walls_of.p.pos(i, 3);
+  Kokkos::parallel_reduce(
+      Kokkos::ThreadVectorRange(m, walls_of.nw), [&](int k, WallSum& part) { walls_of.add_wall(i, k, was, xi, r, part); },
+      total);
+  Kokkos::single(Kokkos::PerThread(m), [&]() { walls_of.finish(i, was, total); });
+  return total;
 }
 
 }  // namespace tumble

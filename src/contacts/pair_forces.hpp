@@ -78,8 +78,10 @@ void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const Pai
               sum.rolling += r.rolling;
             },
             pairs);
+        const WallSum walls = walls_on_lanes(m, walls_of, i);
         Kokkos::single(Kokkos::PerThread(m), [&]() {
-          store_total(p, i, (1.0 / self.inv_mass) * gravity + pairs.force, pairs.torque, pairs.rolling, walls_of);
+          store_sums(p, i, (1.0 / self.inv_mass) * gravity + pairs.force, pairs.torque, pairs.rolling, walls,
+                     walls_of.nw > 0);
         });
       });
 }

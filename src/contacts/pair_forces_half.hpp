@@ -111,10 +111,11 @@ void contact_forces_half(const ParticleState<Space>& p, const PairEntries<Space>
                 add_share(e.results, e.partner_entry(e.partner_off(i) + k - own), -1.0, sum);
             },
             total);
+        const WallSum walls = walls_on_lanes(m, walls_of, i);
         Kokkos::single(Kokkos::PerThread(m), [&]() {
           const double radius = p.pos(i, 3);
-          store_total(p, i, (1.0 / p.vel(i, 3)) * gravity + total.force, radius * total.torque,
-                      radius * total.rolling, walls_of);
+          store_sums(p, i, (1.0 / p.vel(i, 3)) * gravity + total.force, radius * total.torque,
+                     radius * total.rolling, walls, walls_of.nw > 0);
         });
       });
 }

@@ -91,11 +91,35 @@ struct WallContacts {
   }
 };
 
+// The wall contacts of one particle, or of some of its walls: a reduction
+// value across the vector lanes that share a particle on a GPU (Kokkos joins
+// it with += and starts it default-constructed), so the touched bits are
+// joined too.
 struct WallSum {
   Vec3 force{0.0, 0.0, 0.0};
   Vec3 torque{0.0, 0.0, 0.0};
   double rolling = 0.0;
-  double drive = 0.0;  // torque of the turning walls on the particle about the rotation axis
+  double drive = 0.0;       // torque of the turning walls on the particle about the rotation axis
+  std::uint32_t touched = 0;  // bit k: wall k touches (its history slot is now non-zero)
+  KOKKOS_INLINE_FUNCTION WallSum& operator+=(const WallSum& o) {
+    force += o.force;
+    torque += o.torque;
+    rolling += o.rolling;
+    drive += o.drive;
+    touched |= o.touched;
+    return *this;
+  }
+  KOKKOS_INLINE_FUNCTION void operator+=(const volatile WallSum& o) volatile {
+    force.x += o.force.x;
+    force.y += o.force.y;
+    force.z += o.force.z;
+    torque.x += o.torque.x;
+    torque.y += o.torque.y;
+    torque.z += o.torque.z;
+    rolling += o.rolling;
+    drive += o.drive;
+    touched |= o.touched;
+  }
 };
 
 // Everything a kernel needs to evaluate the wall contacts of one particle.
@@ -127,96 +151,111 @@ struct WallContactSum {
       hist(i * nw + k, 0) = hist(i * nw + k, 1) = hist(i * nw + k, 2) = 0.0;
   }
 
+  // The mask of particle i's slots that may hold a non-zero history, read
+  // once per particle before its walls are evaluated (all set above
+  // masked_walls walls).
+  KOKKOS_INLINE_FUNCTION std::uint32_t touched_before(int i) const {
+    return nw <= WallContacts<Space>::masked_walls ? touched(i) : ~std::uint32_t(0);
+  }
+
+  // Every wall of particle i, in order.
   KOKKOS_INLINE_FUNCTION WallSum operator()(int i) const {
     WallSum sum;
-    const bool masked = nw <= WallContacts<Space>::masked_walls;
-    const std::uint32_t was = masked ? touched(i) : ~std::uint32_t(0);
-    std::uint32_t now = 0;
+    const std::uint32_t was = touched_before(i);
     const Vec3 xi = load3(p.pos, i);
     const double r = p.pos(i, 3);
-    for (int k = 0; k < nw; ++k) {
-      log_no_contact(log, i * nw + k);  // overwritten below if it touches
-      const WallSpec& w = specs(k);
-      const Vec3 xb = w.rotating ? transpose_times(body.rotation, xi - body.centre) + body.centre : xi;
-      double phi;
-      Vec3 grad;
-      if (w.kind == WallKind::plane) {
-        phi = dot(xb - w.point, w.normal);
-        grad = w.normal;
-      } else if (w.kind == WallKind::box || w.kind == WallKind::cylinder) {
-        // Cheap rejection first: farther from the centre than the solid's
-        // reach plus the radius cannot touch it.
-        const double reach = w.reach + r;
-        if (norm2(xb - w.point) > reach * reach) {
-          clear(i, k, was);
-          continue;
-        }
-        const SolidDistance s = w.kind == WallKind::box
-                                    ? box_distance(xb, w.point, w.normal, w.side, w.half)
-                                    : cylinder_distance(xb, w.point, w.normal, w.side, w.half[0], w.half[1]);
-        phi = s.phi;
-        grad = s.gradient;
-      } else {
-        const geometry::GridCell cell = geometry::locate_cell(w.grid, xb);
-        const int slot = cell.inside ? band_slot(w.slot_offset + band_block_of(w.blocks, cell)) : band_far;
-        if (!cell.inside || slot == band_solid) {
-          // Outside the node box (lost, if the grid contains), or behind the surface.
-          if (slot == band_solid || w.containment)
-            Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
-          clear(i, k, was);
-          continue;
-        }
-        if (slot == band_far) {
-          clear(i, k, was);  // far from this wall: no contact, and on its free side
-          continue;
-        }
-        const auto s = sample_band_block(cell, band_nodes.data() + std::size_t(slot) * band_block_nodes);
-        phi = s.phi;
-        grad = s.gradient;
-      }
-      if (phi < 0.0) Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
-      const double overlap = r - phi;
-      const double g2 = norm2(grad);
-      if (overlap <= 0.0 || !(g2 > 0.0)) {
-        clear(i, k, was);
-        continue;
-      }
-      const Vec3 g_lab = w.rotating ? body.rotation * grad : grad;
-      laws::ContactGeometry c;
-      c.normal = (-1.0 / std::sqrt(g2)) * g_lab;  // towards the wall
-      c.overlap = overlap;
-      const Vec3 surface = xi + phi * c.normal;
-      const Vec3 v_wall = w.rotating ? body.omega * cross(body.axis, surface - body.centre) : Vec3{0.0, 0.0, 0.0};
-      c.velocity = load3(p.vel, i) + cross(load3(p.spin, i), r * c.normal) - v_wall;
-      c.r_eff = r;
-      c.m_eff = 1.0 / p.vel(i, 3);
-      c.lever = r;
-      c.radius = r;
-      // The overlap before this step's drift, from the approach speed: exact
-      // for a plane at rest, first order in dt for a turning grid wall.
-      c.overlap_before = overlap - dt * dot(c.velocity, c.normal);
-      const std::uint32_t bit = std::uint32_t(1) << (k & 31);
-      Vec3 delta_t = (was & bit) ? load3(hist, i * nw + k) : Vec3{0.0, 0.0, 0.0};
-      const int material = static_cast<int>(p.spin(i, 3));
-      const auto res = laws::contact_response(params(material * nwm + w.material), c, dt, delta_t);
-      store3(hist, i * nw + k, delta_t);
-      log_contact(log, i * nw + k, c, res);
-      now |= bit;
-      sum.force += res.force;
-      sum.torque += res.torque;
-      sum.rolling += res.rolling;
-      // About the axis through the centre c: the force acts at the contact,
-      // (x_c - c) x F = (x_i - c) x F + (x_c - x_i) x F, and res.torque is
-      // the second term plus the rolling couple.
-      if (w.rotating) sum.drive += dot(cross(xi - body.centre, res.force) + res.torque, body.axis);
-    }
-    if (masked && now != was) touched(i) = now;
+    for (int k = 0; k < nw; ++k) add_wall(i, k, was, xi, r, sum);
+    finish(i, was, sum);
     return sum;
   }
 
-  // Stores the drive torque of particle i's walls (every kernel that
-  // evaluates them calls this with their sum).
-  KOKKOS_INLINE_FUNCTION void record(int i, const WallSum& s) const { drive(i) = s.drive; }
+  // Once all of particle i's walls are in `sum` (on a GPU, from every lane):
+  // the new mask and the drive torque are stored.
+  KOKKOS_INLINE_FUNCTION void finish(int i, std::uint32_t was, const WallSum& sum) const {
+    if (nw <= WallContacts<Space>::masked_walls && sum.touched != was) touched(i) = sum.touched;
+    drive(i) = sum.drive;
+  }
+
+  // Wall k of particle i (centre xi, radius r), added to `sum`; `was` is
+  // touched_before(i). Walls are independent of each other (own slot, own
+  // log row), so the lanes of a GPU kernel may take them in any split.
+  KOKKOS_INLINE_FUNCTION void add_wall(int i, int k, std::uint32_t was, Vec3 xi, double r, WallSum& sum) const {
+    log_no_contact(log, i * nw + k);  // overwritten below if it touches
+    const WallSpec& w = specs(k);
+    const Vec3 xb = w.rotating ? transpose_times(body.rotation, xi - body.centre) + body.centre : xi;
+    double phi;
+    Vec3 grad;
+    if (w.kind == WallKind::plane) {
+      phi = dot(xb - w.point, w.normal);
+      grad = w.normal;
+    } else if (w.kind == WallKind::box || w.kind == WallKind::cylinder) {
+      // Cheap rejection first: farther from the centre than the solid's
+      // reach plus the radius cannot touch it.
+      const double reach = w.reach + r;
+      if (norm2(xb - w.point) > reach * reach) {
+        clear(i, k, was);
+        return;
+      }
+      const SolidDistance s = w.kind == WallKind::box
+                                  ? box_distance(xb, w.point, w.normal, w.side, w.half)
+                                  : cylinder_distance(xb, w.point, w.normal, w.side, w.half[0], w.half[1]);
+      phi = s.phi;
+      grad = s.gradient;
+    } else {
+      const geometry::GridCell cell = geometry::locate_cell(w.grid, xb);
+      const int slot = cell.inside ? band_slot(w.slot_offset + band_block_of(w.blocks, cell)) : band_far;
+      if (!cell.inside || slot == band_solid) {
+        // Outside the node box (lost, if the grid contains), or behind the surface.
+        if (slot == band_solid || w.containment)
+          Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
+        clear(i, k, was);
+        return;
+      }
+      if (slot == band_far) {
+        clear(i, k, was);  // far from this wall: no contact, and on its free side
+        return;
+      }
+      const auto s = sample_band_block(cell, band_nodes.data() + std::size_t(slot) * band_block_nodes);
+      phi = s.phi;
+      grad = s.gradient;
+    }
+    if (phi < 0.0) Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
+    const double overlap = r - phi;
+    const double g2 = norm2(grad);
+    if (overlap <= 0.0 || !(g2 > 0.0)) {
+      clear(i, k, was);
+      return;
+    }
+    const Vec3 g_lab = w.rotating ? body.rotation * grad : grad;
+    laws::ContactGeometry c;
+    c.normal = (-1.0 / std::sqrt(g2)) * g_lab;  // towards the wall
+    c.overlap = overlap;
+    const Vec3 surface = xi + phi * c.normal;
+    const Vec3 v_wall = w.rotating ? body.omega * cross(body.axis, surface - body.centre) : Vec3{0.0, 0.0, 0.0};
+    c.velocity = load3(p.vel, i) + cross(load3(p.spin, i), r * c.normal) - v_wall;
+    c.r_eff = r;
+    c.m_eff = 1.0 / p.vel(i, 3);
+    c.lever = r;
+    c.radius = r;
+    // The overlap before this step's drift, from the approach speed: exact
+    // for a plane at rest, first order in dt for a turning grid wall.
+    c.overlap_before = overlap - dt * dot(c.velocity, c.normal);
+    const std::uint32_t bit = std::uint32_t(1) << (k & 31);
+    Vec3 delta_t = (was & bit) ? load3(hist, i * nw + k) : Vec3{0.0, 0.0, 0.0};
+    const int material = static_cast<int>(p.spin(i, 3));
+    const auto res = laws::contact_response(params(material * nwm + w.material), c, dt, delta_t);
+    store3(hist, i * nw + k, delta_t);
+    log_contact(log, i * nw + k, c, res);
+    sum.touched |= bit;
+    sum.force += res.force;
+    sum.torque += res.torque;
+    sum.rolling += res.rolling;
+    // About the axis through the centre c: the force acts at the contact,
+    // (x_c - c) x F = (x_i - c) x F + (x_c - x_i) x F, and res.torque is
+    // the second term plus the rolling couple.
+    if (w.rotating) sum.drive += dot(cross(xi - body.centre, res.force) + res.torque, body.axis);
+  }
+
 };
 
 // Adds the wall contacts to the force, torque and rolling already set.
@@ -228,7 +267,6 @@ void compute_wall_forces(const ParticleState<Space>& p, const WallSet<Space>& wa
   Kokkos::parallel_for(
       "tumble::Walls::forces", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
         const WallSum s = walls_of(i);
-        walls_of.record(i, s);
         store3(p.load, i, load3(p.load, i) + s.force);
         store3(p.torque, i, load3(p.torque, i) + s.torque);
         p.load(i, 3) += s.rolling;
