@@ -124,7 +124,7 @@ Model build_explicit_model(const CaseConfig& c) {
   m.record_contacts = c.write_contacts || !c.trajectory_ids.empty();
   double r_max = 0.0;
   for (const auto& p : c.particles) r_max = std::max(r_max, p.radius);
-  m.skin = c.skin > 0.0 ? c.skin : 0.2 * r_max;
+  m.skin = c.skin > 0.0 ? c.skin : 0.4 * r_max;  // 0.2 diameters, as documented and as Simulation's default
 
   const laws::TimeStepLimits limits = case_time_step_limits(c);
   if (c.time_step) {

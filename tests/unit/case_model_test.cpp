@@ -37,7 +37,7 @@ TEST_CASE("an explicit case builds the model it describes", "[config][unit]") {
   CHECK(m.walls[0].name == "floor");
   CHECK(m.walls[0].spec.point.z == -0.01);
   CHECK(m.dt == 1e-7);
-  CHECK(m.skin == Approx(0.2 * 0.01));  // 0 -> 0.2 x largest radius
+  CHECK(m.skin == Approx(0.2 * 0.02));  // 0 -> 0.2 x the largest diameter (radius 0.01)
   CHECK(m.gravity.z == 0.0);
   CHECK(m.accumulation == Accumulation::deterministic);
   CHECK(m.check_every == 50);
