@@ -2,6 +2,7 @@
 #include "app/blender_pictures.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 
@@ -16,6 +17,26 @@ namespace tumble::app {
 std::vector<BodySurface> body_surfaces(const config::BlenderConfig& b) {
   std::vector<BodySurface> out{{"vessel", geometry::vessel_surface(b.vessel)}};
   if (b.baffle_enabled) out.push_back({"baffle", geometry::baffle_surface(b.baffle)});
+  // A body's mesh encloses its material: the surface faces out of it, into
+  // the free volume, as the vessel's does.
+  for (const config::MeshBodyConfig& body : b.bodies) {
+    geometry::SurfaceMesh m;
+    m.vertices = body.mesh.mesh->vertices;
+    const bool flip = body.mesh.report.signed_volume < 0;
+    for (const auto& t : body.mesh.mesh->triangles) {
+      const Eigen::Vector3d& a = m.vertices[t[0]];
+      if ((m.vertices[t[1]] - a).cross(m.vertices[t[2]] - a).norm() == 0.0) continue;
+      m.triangles.push_back(flip ? std::array<int, 3>{t[0], t[2], t[1]} : t);
+    }
+    out.push_back({body.name, std::move(m), body.rotating});
+  }
+  return out;
+}
+
+std::string surface_file_stem(const std::string& name) {
+  std::string out = name;
+  for (char& ch : out)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
   return out;
 }
 
@@ -95,7 +116,8 @@ analysis::FigureText figure_text(analysis::SliceKind kind, const analysis::Slice
   t.keys.push_back({"species A", {analysis::kColourA[0], analysis::kColourA[1], analysis::kColourA[2]}, analysis::KeyMark::disc});
   t.keys.push_back({"species B", {analysis::kColourB[0], analysis::kColourB[1], analysis::kColourB[2]}, analysis::KeyMark::disc});
   for (const BodySurface& surface : labels.surfaces) {
-    const std::uint8_t* c = surface.name == "baffle" ? kBaffleColour : kVesselColour;
+    if (!surface.rotating) continue;  // a fixed body moves in the vessel's frame: not drawn
+    const std::uint8_t* c = surface.name == "vessel" ? kVesselColour : kBaffleColour;
     t.keys.push_back({surface.name + " (section)", {c[0], c[1], c[2]}, analysis::KeyMark::line});
   }
   return t;
@@ -121,8 +143,9 @@ std::string write_pictures(const std::vector<std::array<double, 3>>& body, const
     io::RgbImage image = analysis::render_cross_section(body, h.species, h.radius, axis, centre, slice);
     for (std::size_t k = 0; k < labels.surfaces.size(); ++k) {
       const BodySurface& surface = labels.surfaces[k];
+      if (!surface.rotating) continue;
       const auto segments = analysis::section_outline(vertices[k], surface.mesh.triangles, axis, centre, slice);
-      analysis::draw_outline(image, segments, slice, surface.name == "baffle" ? kBaffleColour : kVesselColour, 2.5);
+      analysis::draw_outline(image, segments, slice, surface.name == "vessel" ? kVesselColour : kBaffleColour, 2.5);
     }
     std::string why;
     if (!analysis::write_pattern_figure(image, analysis::centred_frame(image, slice), figure_text(kind, slice, revolutions, labels), name, &why) &&

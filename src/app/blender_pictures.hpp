@@ -19,11 +19,17 @@ namespace tumble::app {
 
 // A surface of the turning body, exact (geometry/exact_surfaces), body frame:
 // shown with the particles in the snapshots, cut by the pictures' planes.
+// A [[body]] that is fixed (rotating = false) is in the lab frame instead:
+// the snapshots show it unturned, the body-frame pictures leave it out.
 struct BodySurface {
-  std::string name;  // "vessel" or "baffle"
+  std::string name;  // "vessel", "baffle" or a [[body]]'s name
   geometry::SurfaceMesh mesh;
+  bool rotating = true;
 };
 std::vector<BodySurface> body_surfaces(const config::BlenderConfig& b);
+// A surface's name as a file and snapshot name: what is not a letter or a
+// digit becomes '_' ("body 0" -> "body_0"; io/snapshots takes no other).
+std::string surface_file_stem(const std::string& name);
 
 // The case's pictures_at, or {0, half-way, end} when it lists none.
 std::vector<double> picture_revolutions(const config::BlenderConfig& b);

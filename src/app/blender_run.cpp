@@ -65,9 +65,10 @@ void add_pose(io::SnapshotFrame& f, const std::vector<BodySurface>& surfaces, co
   f.rotation_centre = {m.centre.x, m.centre.y, m.centre.z};
   for (const BodySurface& s : surfaces) {
     io::SnapshotSurface out;
-    out.name = s.name;
+    out.name = surface_file_stem(s.name);
     for (const auto& v : s.mesh.vertices) {
-      const Vec3 lab = m.rotation * (Vec3{v.x(), v.y(), v.z()} - m.centre) + m.centre;
+      const Vec3 x{v.x(), v.y(), v.z()};
+      const Vec3 lab = s.rotating ? m.rotation * (x - m.centre) + m.centre : x;  // a fixed body is in the lab frame
       out.points.insert(out.points.end(), {lab.x, lab.y, lab.z});
     }
     for (const auto& t : s.mesh.triangles) out.triangles.insert(out.triangles.end(), t.begin(), t.end());
@@ -423,7 +424,7 @@ std::string BlenderRun::surface_sizes() const {
   std::string out;
   for (const BodySurface& s : surfaces_) {
     const double bytes = 24.0 * s.mesh.vertices.size() + 12.0 * s.mesh.triangles.size();
-    out += (out.empty() ? "; " : ", ") + s.name + ".xdmf " + std::to_string(s.mesh.triangles.size()) +
+    out += (out.empty() ? "; " : ", ") + surface_file_stem(s.name) + ".xdmf " + std::to_string(s.mesh.triangles.size()) +
            " triangles (" + format_number("%.1f", bytes / 1000.0) + " kB a frame)";
   }
   return out;

@@ -16,6 +16,7 @@
 #include "geometry/baffle.hpp"
 #include "geometry/canonical_text.hpp"
 #include "geometry/grid_cache.hpp"
+#include "geometry/mesh_solid.hpp"
 #include "geometry/sdf_grid.hpp"
 #include "geometry/tote_blender.hpp"
 #include "geometry/vessel.hpp"
@@ -54,10 +55,13 @@ double grid_host_bytes(const geometry::BoundingBox& region, double h, double mar
 VesselGrids make_vessel_grids(const config::CaseConfig& c) {
   const auto& b = *c.blender;
   const double h = grid_spacing(c);
+  // The baffle's and the bodies' grids cover them and the particles near
+  // them; outside it they are farther than the margin, so no contact is missed.
+  const double margin = 2.0 * b.diameter * (1.0 + b.polydispersity) + 3 * h;
   {
     double bytes = grid_host_bytes(geometry::vessel_bounds(b.vessel), h, 5 * h);
-    if (b.baffle_enabled)
-      bytes += grid_host_bytes(geometry::baffle_bounds(b.baffle), h, 2.0 * b.diameter * (1.0 + b.polydispersity) + 3 * h);
+    if (b.baffle_enabled) bytes += grid_host_bytes(geometry::baffle_bounds(b.baffle), h, margin);
+    for (const config::MeshBodyConfig& body : b.bodies) bytes += grid_host_bytes(body.mesh.report.bounds, h, margin);
     require_memory(bytes, c.sources("grid.spacing") + ": the signed-distance grids at " + format_mm(h),
                    "use a coarser grid.spacing");
   }
@@ -85,9 +89,6 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
   if (b.baffle_enabled) {
     baffle = b.baffle;
     const geometry::SolidPtr solid = geometry::make_baffle(b.baffle);
-    // The baffle grid covers the baffle and the particles near it; outside it
-    // the baffle is farther than the margin, so no contact is missed.
-    const double margin = 2.0 * b.diameter * (1.0 + b.polydispersity) + 3 * h;
     geometry::CachedGrid grid =
         geometry::load_or_build_cached(b.grid_cache, "baffle\n" + geometry::canonical_text(b.baffle), h, [&] {
           return geometry::voxelise(*solid, geometry::baffle_bounds(b.baffle), h, margin);
@@ -95,9 +96,24 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
     note("baffle", grid);
     out.baffle = std::move(grid.grid);
   }
+  // Each [[body]]'s grid is keyed by its file's content and placement, so an
+  // edited mesh is never matched with a stale grid. The mesh encloses the
+  // body's material: its solid is negative inside, as a wall's must be.
+  for (const config::MeshBodyConfig& body : b.bodies) {
+    const geometry::VesselParams as_vessel = body.mesh;  // reuses the mesh vessel's canonical text
+    geometry::CachedGrid grid =
+        geometry::load_or_build_cached(b.grid_cache, "body\n" + geometry::canonical_text(as_vessel), h, [&] {
+          return geometry::voxelise(*geometry::make_mesh_solid(*body.mesh.mesh), body.mesh.report.bounds, h, margin);
+        });
+    note(body.name.c_str(), grid);
+    out.bodies.push_back(std::move(grid.grid));
+  }
   // The baffle exists only in the Gallay tote (config refuses it elsewhere).
   out.closed_form_volume = b.tote() ? geometry::vessel_volume_closed_form(*b.tote(), baffle)
                                     : geometry::vessel_volume_closed_form(b.vessel);
+  // A body's own closed form is its mesh's enclosed volume (overlapping
+  // bodies would be counted twice, here as in the grid's free volume).
+  for (const config::MeshBodyConfig& body : b.bodies) out.closed_form_volume -= std::abs(body.mesh.report.signed_volume);
   return out;
 }
 
@@ -111,6 +127,10 @@ void add_vessel_walls(const config::CaseConfig& c, BlenderWorld& world, std::vec
   world.free_volume = geometry::free_volume(grids.vessel) - (grids.has_baffle ? geometry::solid_volume(grids.baffle) : 0.0);
   world.closed_form_volume = grids.closed_form_volume;
   world.grid_bytes = geometry::memory_bytes(grids.vessel) + (grids.has_baffle ? geometry::memory_bytes(grids.baffle) : 0);
+  for (const geometry::SdfGrid& g : grids.bodies) {
+    world.free_volume -= geometry::solid_volume(g);
+    world.grid_bytes += geometry::memory_bytes(g);
+  }
   if (c.blender->vessel_walls == "planes") {
     // The grid still serves the filling, the free volume and the checks; the
     // contacts come from the exact face planes (every face a particle
@@ -127,6 +147,15 @@ void add_vessel_walls(const config::CaseConfig& c, BlenderWorld& world, std::vec
     for (WallInput& w : baffle_solid_walls(c.blender->baffle, wall_material)) world.model.walls.push_back(std::move(w));
   } else if (grids.has_baffle) {
     world.model.walls.push_back(rotating_grid_wall(grids.baffle, "baffle", wall_material, false));
+  }
+  // A fixed body's grid is in the lab frame: it was placed in the body frame
+  // at t = 0, when the two coincide, and a non-rotating wall samples its
+  // grid at the lab position (walls/wall_forces.hpp).
+  for (std::size_t k = 0; k < grids.bodies.size(); ++k) {
+    const config::MeshBodyConfig& body = c.blender->bodies[k];
+    WallInput w = rotating_grid_wall(grids.bodies[k], body.name.c_str(), body.material_index, false);
+    w.spec.rotating = body.rotating;
+    world.model.walls.push_back(std::move(w));
   }
   log.push_back("geometry: free volume " + std::to_string(world.free_volume * 1e3) + " L from the grid (closed form " +
                 std::to_string(world.closed_form_volume * 1e3) + " L), spacing " +
@@ -150,7 +179,7 @@ struct Site {
 
 // Simple-cubic lattice sites in the free volume, lowest first (z outermost),
 // each at least 0.55 of the largest diameter (plus 2 % of the mean) from the
-// vessel and the baffle; the lowest `wanted` of them (fewer if fewer fit).
+// vessel, the baffle and the [[body]]s; the lowest `wanted` of them (fewer if fewer fit).
 std::vector<Site> lattice_sites(const config::BlenderConfig& b, const VesselGrids& grids, long wanted) {
   const double d = b.diameter, d_max = d * (1.0 + b.polydispersity);
   const double pitch = 1.08 * d_max;
@@ -162,10 +191,14 @@ std::vector<Site> lattice_sites(const config::BlenderConfig& b, const VesselGrid
         const Vec3 p{x, y, z};
         const auto sv = geometry::sample_grid(grids.vessel.shape, grids.vessel.phi.data(), grids.vessel.grad.data(), p);
         if (!sv.inside || sv.phi < 0.55 * d_max + 0.02 * d) continue;
-        if (grids.has_baffle) {
-          const auto sb = geometry::sample_grid(grids.baffle.shape, grids.baffle.phi.data(), grids.baffle.grad.data(), p);
-          if (sb.inside && sb.phi < 0.55 * d_max + 0.02 * d) continue;
-        }
+        // The fill is laid at rest (t = 0), where fixed and turning bodies
+        // are both where the case placed them.
+        const auto too_near = [&](const geometry::SdfGrid& g) {
+          const auto sb = geometry::sample_grid(g.shape, g.phi.data(), g.grad.data(), p);
+          return sb.inside && sb.phi < 0.55 * d_max + 0.02 * d;
+        };
+        if (grids.has_baffle && too_near(grids.baffle)) continue;
+        if (std::any_of(grids.bodies.begin(), grids.bodies.end(), too_near)) continue;
         sites.push_back({x, y, z});
         if (static_cast<long>(sites.size()) >= wanted) return sites;
       }

@@ -52,7 +52,8 @@ std::vector<WallInput> baffle_solid_walls(const geometry::BaffleParams& b, int m
 struct VesselGrids {
   geometry::SdfGrid vessel, baffle;
   bool has_baffle = false;
-  double closed_form_volume = 0;
+  std::vector<geometry::SdfGrid> bodies;  // one per [[body]], in the case's order (c.blender->bodies)
+  double closed_form_volume = 0;           // the vessel's less the baffle's and each body mesh's
   // Where each grid came from: read from or built into the cache (its path
   // and size), and why a cache file present was not used.
   std::vector<std::string> cache_notes;

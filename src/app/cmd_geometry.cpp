@@ -67,10 +67,12 @@ int run_geometry() {
   make_directories(dir);
   const double vessel = geometry::free_volume(g.vessel);
   const double baffle = g.has_baffle ? geometry::solid_volume(g.baffle) : 0.0;
+  double bodies = 0;  // the [[body]]s' material, as the run's free volume takes it off
+  for (const geometry::SdfGrid& b : g.bodies) bodies += geometry::solid_volume(b);
   std::printf("vessel grid: %d x %d x %d nodes, spacing %.4g mm, %.1f MiB\n", g.vessel.shape.n[0], g.vessel.shape.n[1],
               g.vessel.shape.n[2], g.vessel.shape.spacing * 1e3, geometry::memory_bytes(g.vessel) / 1048576.0);
-  std::printf("inner volume: %.4f L from the grid, %.4f L closed form (%+.3f %%)\n", (vessel - baffle) * 1e3,
-              g.closed_form_volume * 1e3, 100.0 * ((vessel - baffle) / g.closed_form_volume - 1.0));
+  std::printf("inner volume: %.4f L from the grid, %.4f L closed form (%+.3f %%)\n", (vessel - baffle - bodies) * 1e3,
+              g.closed_form_volume * 1e3, 100.0 * ((vessel - baffle - bodies) / g.closed_form_volume - 1.0));
   geometry::write_zero_surface_vtk(g.vessel, dir + "/vessel_surface.vtk");
   std::string title = "tumble geometry: " + c.path;
   for (const std::string& o : geometry_options.overrides) title += (title.find(" with ") == std::string::npos ? " with " : ", ") + o;
@@ -88,16 +90,24 @@ int run_geometry() {
     geometry::write_zero_surface_vtk(g.baffle, dir + "/baffle_surface.vtk");
     slice(g.baffle, "baffle", 0, 0.0, "baffle_slice_x.png", 4);
   }
+  for (std::size_t k = 0; k < g.bodies.size(); ++k) {
+    const config::MeshBodyConfig& body = c.blender->bodies[k];
+    std::printf("%s: %.2f cm3 of material from the grid, %.2f cm3 enclosed by its mesh (%s)\n", body.name.c_str(),
+                geometry::solid_volume(g.bodies[k]) * 1e6, std::fabs(body.mesh.report.signed_volume) * 1e6,
+                body.rotating ? "turns with the vessel" : "fixed in the lab frame");
+    geometry::write_zero_surface_vtk(g.bodies[k], dir + "/" + surface_file_stem(body.name) + "_surface.vtk");
+  }
   if (!unlabelled.empty()) std::printf("note: slices drawn without their labels (%s)\n", unlabelled.c_str());
   // The exact surfaces (what the snapshots show turning), as binary STL.
   for (const BodySurface& s : body_surfaces(*c.blender)) {
-    const std::string file = dir + "/" + s.name + ".stl";
-    const auto bytes = geometry::write_binary_stl(s.mesh, s.name + " of " + c.path + " (body frame, m)", file);
+    const std::string file = dir + "/" + surface_file_stem(s.name) + ".stl";
+    const auto bytes = geometry::write_binary_stl(
+        s.mesh, s.name + " of " + c.path + (s.rotating ? " (body frame, m)" : " (lab frame, m)"), file);
     std::printf("%s surface: %zu triangles, %.1f kB binary STL (%s)", s.name.c_str(), s.mesh.triangles.size(),
                 bytes / 1000.0, file.c_str());
-    // The vessel's mesh is one closed surface; the baffle's pieces overlap
+    // The vessel's and a body's mesh are closed surfaces; the baffle's pieces overlap
     // where the blades enter the shaft, so their sum is not its volume.
-    if (s.name == "vessel") std::printf(", enclosing %.4f L", std::fabs(geometry::enclosed_volume(s.mesh)) * 1e3);
+    if (s.name != "baffle") std::printf(", enclosing %.4f L", std::fabs(geometry::enclosed_volume(s.mesh)) * 1e3);
     std::printf("\n");
   }
   std::printf("surfaces and slices written to %s/\n", dir.c_str());

@@ -12,6 +12,7 @@ set(config_sources
   case_bodies.cpp
   case_blender.cpp
   case_vessel.cpp
+  case_mesh_bodies.cpp
   placement_checks.cpp
   model_builder.cpp
   case_diff.cpp

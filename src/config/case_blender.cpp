@@ -117,6 +117,7 @@ void read_blender(const Section& root, CaseConfig& c) {
     // The grid spacing a run will use (app/blender_setup: half the smallest radius by default).
     const double h = bc.grid_spacing > 0 ? bc.grid_spacing : 0.25 * bc.diameter * (1.0 - bc.polydispersity);
     check_vessel_mesh(root, bc, h, c);
+    read_mesh_bodies(root, bc, h, c);
   }
   read_analysis(root, bc);
   c.blender = std::move(bc);

@@ -34,7 +34,7 @@ CaseConfig read_case_text(const std::string& text, const std::string& name,
     detail::refuse_table(root, "wall", why);
   } else {
     const std::string why = "belongs to a blender case: add a [blender] table or remove it";
-    for (const char* t : {"vessel", "baffle", "grid", "fill", "analysis"}) detail::refuse_table(root, t, why);
+    for (const char* t : {"vessel", "baffle", "body", "grid", "fill", "analysis"}) detail::refuse_table(root, t, why);
     detail::read_particles(root, c);
     detail::read_walls(root, c);
     if (c.particles.empty()) {

@@ -65,6 +65,16 @@ struct SourceMap {
   }
 };
 
+// [[body]] of a blender case: an extra body (baffle, blade, insert) from the
+// user's mesh, which encloses the body's material.
+struct MeshBodyConfig {
+  std::string name;                   // `name`, or "body <i>"
+  geometry::MeshVesselParams mesh;    // the file, its placement and content hash, the placed mesh (lab = body frame at t = 0)
+  bool rotating = true;               // turns with the vessel; false: fixed in the lab frame
+  int material_index = 0;             // `material`, default the blender's wall_material
+  std::string where;                  // "file:line: [[body]] #i", for messages
+};
+
 struct BlenderConfig {
   // [vessel] type and its keys; a Gallay tote by default, whose four keys
   // may also stand in [blender] (bin_width, bin_height, hopper_height,
@@ -96,6 +106,7 @@ struct BlenderConfig {
   // and the shaft a cylinder, exact: a particle in the junction of a blade
   // and the shaft, or between two blades, feels every surface it touches).
   std::string baffle_walls = "grid";
+  std::vector<MeshBodyConfig> bodies;       // [[body]], in file order
   geometry::BaffleParams baffle;            // defaults: default_baffle_for(tote); validated with validate_fits (Gallay tote only)
 
   double grid_spacing = 0;                  // [grid] spacing, m; 0 -> half the smallest particle radius

@@ -33,6 +33,15 @@ void read_vessel(const Section& root, const Section& blender, BlenderConfig& bc,
 // its warnings into c.warnings; nothing for a built-in vessel.
 void check_vessel_mesh(const Section& root, const BlenderConfig& bc, double h, CaseConfig& c);
 
+// The mesh keys [vessel] type = "mesh" and [[body]] share: mesh (the file,
+// relative to the case file), scale, rotation_deg, translation; the file
+// read, placed and checked (geometry::load_mesh_vessel), its errors on the
+// `mesh` key.
+geometry::MeshVesselParams read_placed_mesh(const Section& s, const CaseConfig& c);
+// [[body]] of a blender case: the user's meshes as extra bodies, each
+// checked against the grid spacing h and to lie inside the vessel's box.
+void read_mesh_bodies(const Section& root, BlenderConfig& bc, double h, CaseConfig& c);
+
 // Runs a geometry validator and re-words its error with the case location
 // of `s` (the "geometry: " prefix dropped).
 template <class F>

@@ -97,6 +97,18 @@ geometry::DrumParams read_drum(const Section& v) {
 }
 
 geometry::MeshVesselParams read_mesh(const Section& v, const CaseConfig& c) {
+  // `inside` is read before the file is loaded, so that its refusal comes
+  // first, as before the placement keys were shared with [[body]].
+  const std::string inside = v.choice("inside", "free", {"free", "walls"});
+  if (inside == "walls")
+    v.fail("inside", "a mesh enclosing the walls' material is not supported yet (its free volume would need telling "
+                     "the vessel's cavity from the space around it): give the surface of the cavity, inside = \"free\"");
+  return read_placed_mesh(v, c);
+}
+
+}  // namespace
+
+geometry::MeshVesselParams read_placed_mesh(const Section& v, const CaseConfig& c) {
   const std::string file = v.required_string("mesh");
   if (file.empty()) v.fail("mesh", "must name a mesh file (STL or OBJ)");
   geometry::MeshPlacement placement;
@@ -104,10 +116,6 @@ geometry::MeshVesselParams read_mesh(const Section& v, const CaseConfig& c) {
   const Vec3 r = v.vec3("rotation_deg", Vec3{0, 0, 0}), t = v.vec3("translation", Vec3{0, 0, 0});
   placement.rotation_deg = Eigen::Vector3d(r.x, r.y, r.z);
   placement.translation = Eigen::Vector3d(t.x, t.y, t.z);
-  const std::string inside = v.choice("inside", "free", {"free", "walls"});
-  if (inside == "walls")
-    v.fail("inside", "a mesh enclosing the walls' material is not supported yet (its free volume would need telling "
-                     "the vessel's cavity from the space around it): give the surface of the cavity, inside = \"free\"");
   namespace fs = std::filesystem;
   fs::path path(file);
   if (path.is_relative()) path = fs::path(c.path).parent_path() / path;
@@ -117,8 +125,6 @@ geometry::MeshVesselParams read_mesh(const Section& v, const CaseConfig& c) {
     v.fail("mesh", e.what());
   }
 }
-
-}  // namespace
 
 void read_vessel(const Section& root, const Section& b, BlenderConfig& bc, CaseConfig& c) {
   const std::optional<Section> v = root.table("vessel");

@@ -9,6 +9,7 @@ target_sources(tumble_tests PRIVATE grid_wall_test.cpp grid_band_test.cpp exact_
 set(blender_host_sources
   rotating_blender_test.cpp
   symmetry_test.cpp
+  mesh_body_fill_test.cpp
   ../support/tote_world.cpp
   ../support/tote_grid.cpp)
 target_sources(tumble_tests PRIVATE ${blender_host_sources})

@@ -40,7 +40,8 @@ set(cli_tests
   paraview_readers   paraview_readers.py    600
   checkpoint_fuzz    checkpoint_fuzz.py     1800
   study_tiny         study_tiny.py          1800
-  vessel_cases       vessel_cases.py        600)
+  vessel_cases       vessel_cases.py        600
+  mesh_bodies        mesh_bodies.py         300)
 
 list(LENGTH cli_tests cli_count)
 math(EXPR cli_last "${cli_count} - 1")

@@ -8,6 +8,7 @@ set(config_test_sources
   case_model_test.cpp
   case_examples_test.cpp
   case_vessel_test.cpp
+  case_mesh_body_test.cpp
   toml_library_test.cpp)
 target_sources(tumble_tests PRIVATE ${config_test_sources})
 tumble_host_only(${config_test_sources})

@@ -1,0 +1,103 @@
+#!/usr/bin/env python3
+"""cli_mesh_bodies: a blender case with two [[body]] meshes runs, and
+`tumble geometry` exports them.
+
+The tiny blender case without its baffle, with a 40 mm cube (an ASCII STL in
+millimetres this script writes) twice: one turning with the tote low in its
+hopper, one fixed in the lab frame at the axis centre (the tote turns round
+it; nothing of the tote comes within its reach). Cut to a short settle and
+0.02 revolutions with --set:
+
+- the run exits 0, logs a grid for each body, and its free volume from the
+  grids is within 1 % of the closed form, the tote's less the two cubes'
+  64 cm3 (the cubes' own grids read 6 % high at 2.5 mm; the bulk of the
+  difference is the tote's);
+- `tumble geometry CASE --out DIR` prints each body's material volume within
+  10 % of 64 cm3 and writes body_0.stl and fixed_cube.stl: 12 triangles each,
+  enclosing 64 cm3.
+The fill keeping out of the bodies is tests/blender/mesh_body_fill_test.cpp
+(it reads the bead positions directly).
+"""
+import os
+import re
+import struct
+
+import clitest
+from clitest import check, finish
+
+ctx = clitest.Context()
+SHORT = ["--set", "fill.settle_time=0.02", "--set", "blender.revolutions=0.02", "--set", "analysis.pictures_at=[0]",
+         "--set", "analysis.interval=0.01", "--set", "output.snapshot_interval=0.02",
+         "--set", "output.checkpoint_interval=0.02"]
+CUBE = 6.4e-5  # m3, the 40 mm cube
+
+
+def write_cube(path):
+    h = 20.0
+    v = [(-h, -h, -h), (h, -h, -h), (h, h, -h), (-h, h, -h), (-h, -h, h), (h, -h, h), (h, h, h), (-h, h, h)]
+    faces = [(0, 2, 1), (0, 3, 2), (4, 5, 6), (4, 6, 7), (0, 1, 5), (0, 5, 4),
+             (1, 2, 6), (1, 6, 5), (2, 3, 7), (2, 7, 6), (3, 0, 4), (3, 4, 7)]
+    with open(path, "w") as f:
+        f.write("solid cube\n")
+        for t in faces:
+            f.write("facet normal 0 0 0\nouter loop\n")
+            for k in t:
+                f.write("vertex %g %g %g\n" % v[k])
+            f.write("endloop\nendfacet\n")
+        f.write("endsolid cube\n")
+
+
+def stl_volume(path):
+    with open(path, "rb") as f:
+        data = f.read()
+    n = struct.unpack_from("<I", data, 80)[0]
+    six_v = 0.0
+    for i in range(n):
+        t = struct.unpack_from("<12f", data, 84 + 50 * i)
+        a, b, c = t[3:6], t[6:9], t[9:12]
+        six_v += a[0] * (b[1] * c[2] - b[2] * c[1]) + a[1] * (b[2] * c[0] - b[0] * c[2]) + a[2] * (b[0] * c[1] - b[1] * c[0])
+    return n, abs(six_v) / 6
+
+
+write_cube(ctx.path("cube.stl"))
+tiny = open(clitest.TINY_BLENDER).read()
+text = re.sub(r"\[baffle\]\n(.*\n)*?\n", "", tiny) + """
+[[body]]
+mesh = "cube.stl"
+scale = 0.001
+translation = [-0.03, 0.0, -0.09]
+
+[[body]]
+name = "fixed cube"
+mesh = "cube.stl"
+scale = 0.001
+translation = [0.0, 0.0, 0.0775]
+rotating = false
+"""
+case = ctx.path("bodies.toml")
+with open(case, "w") as f:
+    f.write(text)
+no_baffle = ["--set", "baffle.enabled=false"]
+
+rc, out, err = ctx.run(["run", case, "--out", ctx.path("run"), *ctx.blender_args(), *no_baffle, *SHORT], timeout=300)
+check(rc == 0, f"run with two [[body]] meshes exits 0 (rc {rc})")
+log = out + err
+check("body 0 grid:" in log and "fixed cube grid:" in log, "the run logs a grid for each body")
+m = re.search(r"free volume ([0-9.]+) L from the grid \(closed form ([0-9.]+) L\)", log)
+check(m is not None, "the run logs its free volume")
+if m:
+    grid, exact = float(m.group(1)), float(m.group(2))
+    check(abs(grid / exact - 1) < 0.01, f"free volume {grid} L from the grids, closed form {exact} L (the tote's less 2 cubes)")
+check(os.path.isfile(ctx.path("run", "mixing.csv")), "the run writes mixing.csv")
+
+rc, out, err = ctx.run(["geometry", case, "--out", ctx.path("geometry"), *ctx.blender_args(), *no_baffle], timeout=300)
+check(rc == 0, f"tumble geometry exits 0 (rc {rc})")
+for name in ("body 0", "fixed cube"):
+    m = re.search(re.escape(name) + r": ([0-9.]+) cm3 of material from the grid", out)
+    check(m is not None and abs(float(m.group(1)) * 1e-6 / CUBE - 1) < 0.1, f"{name}: grid material {m and m.group(1)} cm3")
+    stl = ctx.path("geometry", name.replace(" ", "_") + ".stl")
+    check(os.path.isfile(stl), f"{name}: {stl} written")
+    if os.path.isfile(stl):
+        n, v = stl_volume(stl)
+        check(n == 12 and abs(v / CUBE - 1) < 1e-4, f"{name}: STL of {n} triangles enclosing {v * 1e6:.3f} cm3")
+finish()
