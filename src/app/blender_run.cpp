@@ -436,7 +436,7 @@ std::string BlenderRun::surface_sizes() const {
 std::string BlenderRun::plot_title() const {
   std::string title = "tumble: " + c_.path;
   try {
-    const auto file = config::physics_entries(config::read_case(c_.path).text);
+    const auto file = config::physics_entries(config::read_case(c_.path, {}, c_.resource_dir).text);
     std::string changed;
     for (const auto& [key, line] : config::physics_entries(c_.text)) {
       const auto it = file.find(key);

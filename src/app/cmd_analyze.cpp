@@ -36,7 +36,7 @@ int run_analyze() {
     if (!o.overwrite && file_exists(out + "/" + name))
       throw InputError(out + "/" + name + " exists (an earlier tumble analyze); give --overwrite to replace it, or "
                        "--out for another folder");
-  const config::CaseConfig c = config::read_case(paths.case_copy());
+  const config::CaseConfig c = read_run_case(paths);
   if (!c.blender) throw InputError(paths.case_copy() + ": not a blender case");
   AnalysisFrame frame = analysis_frame(c);
   if (o.cell_size > 0) frame.cell_size = o.cell_size;

@@ -45,11 +45,11 @@ config::CaseConfig case_to_resume(const RunOptions& o, const config::CaseConfig&
   const RunPaths probe{dir};
   extended = false;
   if (!file_exists(probe.case_copy())) throw InputError("--resume: " + probe.case_copy() + " is missing");
-  config::CaseConfig saved = config::read_case(probe.case_copy());
+  config::CaseConfig saved = read_run_case(probe);
   const std::string changed = config::case_differences(saved.text, now.text);
   if (!changed.empty() && saved.blender && now.blender && now.blender->revolutions != saved.blender->revolutions) {
     const std::string set = "blender.revolutions=" + config::format_number(now.blender->revolutions);
-    config::CaseConfig longer = config::read_case_text(saved.text, probe.case_copy(), {set});
+    config::CaseConfig longer = config::read_case_text(saved.text, probe.case_copy(), {set}, saved.resource_dir);
     if (config::case_differences(longer.text, now.text).empty()) {
       if (now.blender->revolutions < saved.blender->revolutions)
         throw InputError("--resume --set " + set + ": the run in " + dir + " was started for " +
@@ -110,10 +110,10 @@ int run_case(const RunOptions& o, const std::string& backend) {
     // The run's case now asks for more revolutions; it is no longer done.
     std::cerr << "tumble: extending the run in " << paths.dir << " to " << run.config.blender->revolutions
               << " revolutions\n";
-    io::write_file_atomically(paths.case_copy(), run.config.text);
+    write_run_case(paths, run.config);
     std::remove(paths.done_marker().c_str());
   }
-  if (!o.resume) io::write_file_atomically(paths.case_copy(), c.text);
+  if (!o.resume) write_run_case(paths, c);
   if (o.resume && !file_exists(paths.checkpoint()) && !file_exists(paths.settled())) {
     // Stopped (killed, disk full) before its first checkpoint: nothing was
     // computed that could be continued, so the run starts again in place.

@@ -126,7 +126,7 @@ void check_finished_point(const RunPaths& paths, const std::string& name, const 
   if (!file_exists(paths.case_copy()))
     throw InputError("tumble sweep: point " + name + " is marked finished but " + paths.case_copy() +
                      " is missing; move " + paths.dir + " away to run it again");
-  const std::string changed = config::case_differences(config::read_case(paths.case_copy()).text, now.text);
+  const std::string changed = config::case_differences(read_run_case(paths).text, now.text);
   if (!changed.empty())
     throw InputError("tumble sweep: point " + name + " finished earlier with a different case (" + changed +
                      "); nothing was run. Give a new --out for the changed sweep, or move " + paths.dir +

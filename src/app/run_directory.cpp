@@ -7,15 +7,36 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 
 #include "core/error.hpp"
+#include "io/atomic_file.hpp"
 
 namespace tumble::app {
 
 namespace fs = std::filesystem;
 
 bool file_exists(const std::string& path) { return fs::exists(path); }
+
+void write_run_case(const RunPaths& paths, const config::CaseConfig& c) {
+  // Why: case.toml keeps the case's text as written, mesh = "bin.stl"
+  // included, so that a resume compares like with like; read back from
+  // the run directory, that name must still find the file beside the
+  // original case, not beside the copy.
+  const fs::path origin = c.resource_dir.empty() ? fs::path(".") : fs::path(c.resource_dir);
+  io::write_file_atomically(paths.case_origin(), fs::absolute(origin).lexically_normal().string() + "\n");
+  io::write_file_atomically(paths.case_copy(), c.text);
+}
+
+config::CaseConfig read_run_case(const RunPaths& paths, const std::vector<std::string>& overrides) {
+  std::string origin;
+  if (file_exists(paths.case_origin())) {
+    std::ifstream in(paths.case_origin());
+    std::getline(in, origin);
+  }
+  return config::read_case(paths.case_copy(), overrides, origin);
+}
 
 void make_directories(const std::string& path) {
   std::error_code ec;

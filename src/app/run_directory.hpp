@@ -3,6 +3,9 @@
 // --resume requires the directory and its checkpoint, settled bed or case.
 #pragma once
 #include <string>
+#include <vector>
+
+#include "config/case_file.hpp"
 
 namespace tumble::app {
 
@@ -11,6 +14,9 @@ struct RunPaths {
   std::string checkpoint() const { return dir + "/checkpoint.h5"; }
   std::string settled() const { return dir + "/settled.h5"; }
   std::string case_copy() const { return dir + "/case.toml"; }
+  // One line: the absolute directory of the case file the run was started
+  // from, where the relative file names of case.toml (mesh files) resolve.
+  std::string case_origin() const { return dir + "/case_origin.txt"; }
   std::string mixing() const { return dir + "/mixing.csv"; }
   std::string drive() const { return dir + "/drive.csv"; }
   std::string rates() const { return dir + "/rates.csv"; }
@@ -46,6 +52,15 @@ class RunLock {
 // process left in a run directory and its sub-folders. Call with the
 // directory's RunLock held: then no live process is writing them.
 void remove_stale_temporaries(const std::string& dir);
+
+// Writes case.toml (the run's case text) and case_origin.txt (its
+// resource_dir, made absolute) into the run directory.
+void write_run_case(const RunPaths& paths, const config::CaseConfig& c);
+
+// The run's case.toml read back with `overrides`, its relative file names
+// resolved where the original case was (case_origin.txt; a run directory
+// without it, from before 2026-12-17, resolves them in the run directory).
+config::CaseConfig read_run_case(const RunPaths& paths, const std::vector<std::string>& overrides = {});
 
 bool file_exists(const std::string& path);
 void make_directories(const std::string& path);

@@ -4,6 +4,8 @@
 // range and type error has already named its key.
 #include "config/case_file.hpp"
 
+#include <filesystem>
+
 #include "config/case_reader.hpp"
 #include "config/case_sections.hpp"
 #include "core/error.hpp"
@@ -17,13 +19,16 @@ int CaseConfig::material_index(const std::string& name) const {
 }
 
 CaseConfig read_case_text(const std::string& text, const std::string& name,
-                          const std::vector<std::string>& overrides) {
+                          const std::vector<std::string>& overrides, const std::string& resource_dir) {
   CaseDocument doc(text, name);
   doc.apply_overrides(overrides);
   const Section root = doc.root();
 
   CaseConfig c;
   c.path = name;
+  c.resource_dir = resource_dir;
+  if (c.resource_dir.empty()) c.resource_dir = std::filesystem::path(name).parent_path().string();
+  if (c.resource_dir.empty()) c.resource_dir = ".";  // a case file in the current directory
   c.sources.file = name;
   detail::read_materials(root, c);
   detail::read_simulation(root, c);
@@ -51,8 +56,9 @@ CaseConfig read_case_text(const std::string& text, const std::string& name,
   return c;
 }
 
-CaseConfig read_case(const std::string& path, const std::vector<std::string>& overrides) {
-  return read_case_text(CaseDocument::read_text(path), path, overrides);
+CaseConfig read_case(const std::string& path, const std::vector<std::string>& overrides,
+                     const std::string& resource_dir) {
+  return read_case_text(CaseDocument::read_text(path), path, overrides, resource_dir);
 }
 
 namespace detail {

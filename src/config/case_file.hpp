@@ -145,6 +145,10 @@ std::string default_grid_cache_dir();
 
 struct CaseConfig {
   std::string path;  // file it came from
+  // Where relative file names in the case (mesh files) resolve: the case
+  // file's directory, unless the reader was given another (a run
+  // directory's case.toml resolves them where the case it copies came from).
+  std::string resource_dir;
   std::string text;  // canonical TOML of the case after overrides (for run directories)
   SourceMap sources;
 
@@ -189,10 +193,12 @@ struct CaseConfig {
 };
 
 // Reads, applies `overrides` ("dotted.key=value", see CaseDocument) and
-// validates. Throws InputError.
-CaseConfig read_case(const std::string& path, const std::vector<std::string>& overrides = {});
+// validates. Relative file names in the case resolve in `resource_dir`, or
+// in the case file's directory when it is empty. Throws InputError.
+CaseConfig read_case(const std::string& path, const std::vector<std::string>& overrides = {},
+                     const std::string& resource_dir = "");
 // The same from text; `name` stands for the file name in messages.
 CaseConfig read_case_text(const std::string& text, const std::string& name,
-                          const std::vector<std::string>& overrides = {});
+                          const std::vector<std::string>& overrides = {}, const std::string& resource_dir = "");
 
 }  // namespace tumble::config

@@ -118,7 +118,7 @@ geometry::MeshVesselParams read_placed_mesh(const Section& v, const CaseConfig& 
   placement.translation = Eigen::Vector3d(t.x, t.y, t.z);
   namespace fs = std::filesystem;
   fs::path path(file);
-  if (path.is_relative()) path = fs::path(c.path).parent_path() / path;
+  if (path.is_relative()) path = fs::path(c.resource_dir) / path;
   try {
     return geometry::load_mesh_vessel(path.lexically_normal().string(), placement);
   } catch (const InputError& e) {

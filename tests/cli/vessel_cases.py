@@ -101,4 +101,19 @@ print(runs)
 (n0, v0), (n1, v1) = runs["built-in tote"], runs["mesh tote"]
 check(n0 is not None and n0 == n1, f"the mesh tote fills {n1} beads, the built-in tote {n0}")
 check(v0 and v1 and abs(v1 / v0 - 1) < 1e-3, f"free volumes {v1} L (mesh) and {v0} L (built in) within 0.1 %")
+
+# The mesh run's case.toml names the mesh relative to the case file, not to
+# the run directory: --resume (here extending the run) and `tumble analyze`,
+# from another working directory, still find it (case_origin.txt).
+mesh_run = ctx.path("mesh_tote")
+origin = open(os.path.join(mesh_run, "case_origin.txt")).read().strip()
+check(os.path.isabs(origin) and os.path.samefile(origin, os.path.dirname(mesh_case)),
+      f"case_origin.txt names the case's directory ({origin})")
+longer = [a if a != "blender.revolutions=0.02" else "blender.revolutions=0.04" for a in SHORT]
+rc, out, err = ctx.run(["run", mesh_case, "--out", mesh_run, "--resume", *ctx.blender_args(), *longer])
+check(rc == 0 and "extending the run" in err, f"mesh tote: --resume extends the run (rc {rc}: {err.strip()[-300:]})")
+elsewhere = ctx.path("elsewhere")
+os.makedirs(elsewhere, exist_ok=True)
+rc, out, err = ctx.run(["analyze", os.path.abspath(mesh_run)], cwd=elsewhere)
+check(rc == 0, f"mesh tote: tumble analyze from another directory exits 0 (rc {rc}: {err.strip()[-300:]})")
 finish()

@@ -1,0 +1,58 @@
+#!/usr/bin/env python3
+"""Writes hex_bin.stl: an example CAD vessel for a mesh case (hex_bin.toml),
+a hexagonal bin on a hexagonal pyramid hopper with a closed outlet, in
+millimetres (the case's scale = 0.001 turns them into metres), ASCII STL
+with outward normals, as a CAD tool would export it: every facet written
+with its own three corners (a triangle soup; tumble merges the corners).
+
+    python3 cases/mesh_bin/make_hex_bin.py    # rewrites cases/mesh_bin/hex_bin.stl
+"""
+import math
+import os
+
+R_BIN, H_BIN = 120.0, 160.0    # bin: circumradius and height, mm
+R_OUT, H_HOP = 40.0, 120.0     # outlet circumradius, hopper height, mm
+
+
+def ring(r, z):
+    return [(r * math.cos(math.pi / 3 * k), r * math.sin(math.pi / 3 * k), z) for k in range(6)]
+
+
+def sub(a, b):
+    return tuple(x - y for x, y in zip(a, b))
+
+
+def cross(a, b):
+    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
+
+
+def main():
+    lid, junction, outlet = ring(R_BIN, H_BIN), ring(R_BIN, 0.0), ring(R_OUT, -H_HOP)
+    tris = []
+    for k in range(6):
+        n = (k + 1) % 6
+        tris += [(junction[k], junction[n], lid[n]), (junction[k], lid[n], lid[k])]        # bin walls
+        tris += [(outlet[k], outlet[n], junction[n]), (outlet[k], junction[n], junction[k])]  # hopper walls
+    for k in range(1, 5):
+        tris.append((lid[0], lid[k], lid[k + 1]))             # lid, seen from above: counter-clockwise
+        tris.append((outlet[0], outlet[k + 1], outlet[k]))    # outlet, seen from below
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "hex_bin.stl")
+    with open(path, "w") as f:
+        f.write("solid hex_bin\n")
+        for a, b, c in tris:
+            nx, ny, nz = cross(sub(b, a), sub(c, a))
+            norm = math.sqrt(nx * nx + ny * ny + nz * nz)
+            f.write(f"  facet normal {nx / norm:.6e} {ny / norm:.6e} {nz / norm:.6e}\n    outer loop\n")
+            for v in (a, b, c):
+                f.write(f"      vertex {v[0]:.6f} {v[1]:.6f} {v[2]:.6f}\n")
+            f.write("    endloop\n  endfacet\n")
+        f.write("endsolid hex_bin\n")
+    # Closed form: hexagon area 3 sqrt(3)/2 r^2; prism plus frustum.
+    area = lambda r: 1.5 * math.sqrt(3) * r * r
+    a1, a2 = area(R_BIN), area(R_OUT)
+    volume = a1 * H_BIN + H_HOP / 3 * (a1 + a2 + math.sqrt(a1 * a2))
+    print(f"{path}: {len(tris)} triangles, enclosed volume {volume * 1e-6:.4f} L")
+
+
+if __name__ == "__main__":
+    main()
