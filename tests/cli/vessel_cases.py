@@ -2,7 +2,8 @@
 """cli_vessel_cases: every built-in vessel's case fills and runs, exports a
 clean STL, and a CAD vessel read back from the tote's STL fills like the tote.
 
-- cases/{bohle,v_blender,double_cone,drum}_small.toml, each cut to a short
+- cases/{bohle,v_blender,double_cone,drum}_small.toml and the CAD example
+  cases/mesh_bin/hex_bin.toml (an ASCII STL in mm), each cut to a short
   settle and 0.02 revolutions with --set: the run exits 0, prints its
   filling and the grid's free volume within 1 % of the closed form (the
   2 mm grid's smoothing, sdf_grid.hpp), and writes mixing.csv;
@@ -65,8 +66,9 @@ def volumes(out):
     return (float(m.group(1)), float(m.group(2))) if m else (None, None)
 
 
-for name in ("bohle_small", "v_blender_small", "double_cone_small", "drum_small"):
-    case = os.path.join(clitest.REPO, "cases", name + ".toml")
+for case_name in ("bohle_small", "v_blender_small", "double_cone_small", "drum_small", "mesh_bin/hex_bin"):
+    case = os.path.join(clitest.REPO, "cases", case_name + ".toml")
+    name = os.path.basename(case_name)
     rc, out, err = ctx.run(["run", case, "--out", ctx.path(name), *ctx.blender_args(), *SHORT], timeout=300)
     check(rc == 0, f"{name}: run exits 0 (rc {rc})")
     grid, exact = volumes(out + err)
