@@ -179,7 +179,10 @@ struct WallContactSum {
   // Wall k of particle i (centre xi, radius r), added to `sum`; `was` is
   // touched_before(i). Walls are independent of each other (own slot, own
   // log row), so the lanes of a GPU kernel may take them in any split.
-  KOKKOS_INLINE_FUNCTION void add_wall(int i, int k, std::uint32_t was, Vec3 xi, double r, WallSum& sum) const {
+  // Forced inline: as a plain inline function the CPU compiler called it
+  // once per wall, and the walls alone took 35 % longer (tote_small with
+  // planes, 2 threads, 2026-12-17; benchmarks/RESULTS.md).
+  KOKKOS_FORCEINLINE_FUNCTION void add_wall(int i, int k, std::uint32_t was, Vec3 xi, double r, WallSum& sum) const {
     log_no_contact(log, i * nw + k);  // overwritten below if it touches
     const WallSpec& w = specs(k);
     const Vec3 xb = w.rotating ? transpose_times(body.rotation, xi - body.centre) + body.centre : xi;
