@@ -13,6 +13,7 @@
 #include "app/blender_setup.hpp"
 #include "config/case_file.hpp"
 #include "geometry/sdf_grid.hpp"
+#include "../geometry/mesh_fixtures.hpp"
 
 using namespace tumble;
 
@@ -20,18 +21,7 @@ namespace {
 
 // An ASCII STL of a 40 mm cube centred at the origin, in millimetres.
 void write_cube_stl(const std::string& path) {
-  const double h = 20.0;
-  const double v[8][3] = {{-h, -h, -h}, {h, -h, -h}, {h, h, -h}, {-h, h, -h}, {-h, -h, h}, {h, -h, h}, {h, h, h}, {-h, h, h}};
-  const int f[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-                        {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
-  std::ofstream out(path);
-  out << "solid cube\n";
-  for (const auto& t : f) {
-    out << "facet normal 0 0 0\nouter loop\n";
-    for (int k : t) out << "vertex " << v[k][0] << " " << v[k][1] << " " << v[k][2] << "\n";
-    out << "endloop\nendfacet\n";
-  }
-  out << "endsolid cube\n";
+  tumble::geometry::testing::write_ascii_stl(tumble::geometry::testing::cube_mesh(Eigen::Vector3d::Zero(), 20.0), path);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include "config/case_file.hpp"
 #include "core/error.hpp"
 #include "case_test_support.hpp"
+#include "../geometry/mesh_fixtures.hpp"
 
 using namespace tumble;
 using namespace tumble::config;
@@ -20,18 +21,8 @@ namespace {
 // An ASCII STL of the cube of side `side` (file units) centred at the origin,
 // its triangles facing out.
 void write_cube_stl(const std::string& path, double side) {
-  const double h = 0.5 * side;
-  const double v[8][3] = {{-h, -h, -h}, {h, -h, -h}, {h, h, -h}, {-h, h, -h}, {-h, -h, h}, {h, -h, h}, {h, h, h}, {-h, h, h}};
-  const int f[12][3] = {{0, 2, 1}, {0, 3, 2}, {4, 5, 6}, {4, 6, 7}, {0, 1, 5}, {0, 5, 4},
-                        {1, 2, 6}, {1, 6, 5}, {2, 3, 7}, {2, 7, 6}, {3, 0, 4}, {3, 4, 7}};
-  std::ofstream out(path);
-  out << "solid cube\n";
-  for (const auto& t : f) {
-    out << " facet normal 0 0 0\n  outer loop\n";
-    for (int k : t) out << "   vertex " << v[k][0] << " " << v[k][1] << " " << v[k][2] << "\n";
-    out << "  endloop\n endfacet\n";
-  }
-  out << "endsolid cube\n";
+  tumble::geometry::testing::write_ascii_stl(tumble::geometry::testing::cube_mesh(Eigen::Vector3d::Zero(), 0.5 * side),
+                                             path);
 }
 
 // small_blender without its baffle and with `bodies` after [fill], written
