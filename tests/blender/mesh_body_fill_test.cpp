@@ -14,8 +14,11 @@
 #include "config/case_file.hpp"
 #include "geometry/sdf_grid.hpp"
 #include "../geometry/mesh_fixtures.hpp"
+#include "../unit/case_test_support.hpp"
 
 using namespace tumble;
+using tumble::config::testing::replaced;
+using tumble::config::testing::small_blender;
 
 namespace {
 
@@ -32,36 +35,10 @@ TEST_CASE("[[body]]: the fill keeps out of turning and fixed mesh bodies; the fr
   fs::create_directories(dir);
   write_cube_stl((dir / "cube.stl").string());
   // Cubes low in the hopper, under the bed of 800 beads: one turning, one fixed.
-  const std::string text = R"([[material]]
-name = "glass"
-density = 2500
-youngs_modulus = 2.16e6
-poisson_ratio = 0.3
-
-[contact.particle_particle]
-friction = 0.3
-rolling_friction = 0.01
-restitution = 0.9
-
-[contact.particle_wall]
-friction = 0.3
-rolling_friction = 0.01
-restitution = 0.9
-
-[blender]
-wall_material = "glass"
-
-[baffle]
-enabled = false
-
-[grid]
-spacing = 0.004
-
-[fill]
-count = 800
-diameter = 0.01
-particle_material = "glass"
-
+  const std::string text = replaced(small_blender, "[fill]\ncount = 1000\n",
+                                     "[baffle]\nenabled = false\n\n[grid]\nspacing = 0.004\n\n"
+                                     "[fill]\ncount = 800\ndiameter = 0.01\n") +
+                            R"(
 [[body]]
 mesh = "cube.stl"
 scale = 0.001
