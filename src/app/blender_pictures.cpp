@@ -16,6 +16,8 @@ namespace tumble::app {
 
 std::vector<BodySurface> body_surfaces(const config::BlenderConfig& b) {
   std::vector<BodySurface> out{{"vessel", geometry::vessel_surface(b.vessel)}};
+  geometry::SurfaceMesh plates = geometry::vessel_fixed_surface(b.vessel);
+  if (!plates.triangles.empty()) out.push_back({"end plates", std::move(plates), false, true});
   if (b.baffle_enabled) out.push_back({"baffle", geometry::baffle_surface(b.baffle)});
   // A body's mesh encloses its material: the surface faces out of it, into
   // the free volume, as the vessel's does.
@@ -116,8 +118,8 @@ analysis::FigureText figure_text(analysis::SliceKind kind, const analysis::Slice
   t.keys.push_back({"species A", {analysis::kColourA[0], analysis::kColourA[1], analysis::kColourA[2]}, analysis::KeyMark::disc});
   t.keys.push_back({"species B", {analysis::kColourB[0], analysis::kColourB[1], analysis::kColourB[2]}, analysis::KeyMark::disc});
   for (const BodySurface& surface : labels.surfaces) {
-    if (!surface.rotating) continue;  // a fixed body moves in the vessel's frame: not drawn
-    const std::uint8_t* c = surface.name == "vessel" ? kVesselColour : kBaffleColour;
+    if (!surface.rotating && !surface.on_axis) continue;  // a fixed body moves in the vessel's frame: not drawn
+    const std::uint8_t* c = surface.name == "vessel" || surface.on_axis ? kVesselColour : kBaffleColour;
     t.keys.push_back({surface.name + " (section)", {c[0], c[1], c[2]}, analysis::KeyMark::line});
   }
   return t;
@@ -143,9 +145,10 @@ std::string write_pictures(const std::vector<std::array<double, 3>>& body, const
     io::RgbImage image = analysis::render_cross_section(body, h.species, h.radius, axis, centre, slice);
     for (std::size_t k = 0; k < labels.surfaces.size(); ++k) {
       const BodySurface& surface = labels.surfaces[k];
-      if (!surface.rotating) continue;
+      if (!surface.rotating && !surface.on_axis) continue;
       const auto segments = analysis::section_outline(vertices[k], surface.mesh.triangles, axis, centre, slice);
-      analysis::draw_outline(image, segments, slice, surface.name == "vessel" ? kVesselColour : kBaffleColour, 2.5);
+      analysis::draw_outline(image, segments, slice,
+                             surface.name == "vessel" || surface.on_axis ? kVesselColour : kBaffleColour, 2.5);
     }
     std::string why;
     if (!analysis::write_pattern_figure(image, analysis::centred_frame(image, slice), figure_text(kind, slice, revolutions, labels), name, &why) &&

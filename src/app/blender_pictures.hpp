@@ -21,10 +21,14 @@ namespace tumble::app {
 // shown with the particles in the snapshots, cut by the pictures' planes.
 // A [[body]] that is fixed (rotating = false) is in the lab frame instead:
 // the snapshots show it unturned, the body-frame pictures leave it out.
+// The drum's fixed end plates ("end plates") are fixed too, but the turn
+// about the axis maps them onto themselves, so the pictures draw them (in
+// the vessel's colour).
 struct BodySurface {
-  std::string name;  // "vessel", "baffle" or a [[body]]'s name
+  std::string name;  // "vessel", "end plates", "baffle" or a [[body]]'s name
   geometry::SurfaceMesh mesh;
   bool rotating = true;
+  bool on_axis = false;  // fixed, but the same in the body frame: drawn in the pictures
 };
 std::vector<BodySurface> body_surfaces(const config::BlenderConfig& b);
 // A surface's name as a file and snapshot name: what is not a letter or a

@@ -60,6 +60,10 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
   const double margin = 2.0 * b.diameter * (1.0 + b.polydispersity) + 3 * h;
   {
     double bytes = grid_host_bytes(geometry::vessel_bounds(b.vessel), h, 5 * h);
+    // A mesh enclosing the walls' material: its node classes (1 B), the
+    // distance transform (8 B) and the walk's stack (8 B, at worst) a node too.
+    const auto* mesh = std::get_if<geometry::MeshVesselParams>(&b.vessel);
+    if (mesh && mesh->walls_inside) bytes *= 1.0 + 17.0 / 32.0;
     if (b.baffle_enabled) bytes += grid_host_bytes(geometry::baffle_bounds(b.baffle), h, margin);
     for (const config::MeshBodyConfig& body : b.bodies) bytes += grid_host_bytes(body.mesh.report.bounds, h, margin);
     require_memory(bytes, c.sources("grid.spacing") + ": the signed-distance grids at " + format_mm(h),
@@ -68,7 +72,6 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
   VesselGrids out;
   // The tote walls and the baffle are separate walls, each with its own
   // contact: a particle in the gap between a blade end and a wall touches both.
-  const geometry::SolidPtr walls = geometry::make_vessel_walls(b.vessel);
   const auto note = [&](const char* what, const geometry::CachedGrid& g) {
     if (!g.rejected.empty()) out.cache_notes.push_back(std::string(what) + " grid: cache file not used (" + g.rejected + ")");
     const std::string size = format_number("%.1f", geometry::memory_bytes(g.grid) / 1048576.0) + " MiB in memory";
@@ -80,7 +83,15 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
   };
   geometry::CachedGrid vessel =
       geometry::load_or_build_cached(b.grid_cache, "vessel\n" + geometry::canonical_text(b.vessel), h, [&] {
-        return geometry::voxelise(*walls, geometry::vessel_bounds(b.vessel), h, 5 * h);
+        // A mesh enclosing the walls' material names its key in its errors
+        // (no cavity, several cavities), which the grid finds.
+        try {
+          return geometry::voxelise_vessel(b.vessel, h);
+        } catch (const InputError& e) {
+          const std::string what = e.what();
+          if (what.rfind("geometry: mesh vessel: ", 0) != 0) throw;
+          throw InputError(c.sources("vessel.inside") + " = \"walls\": " + what.substr(23));
+        }
       });
   note("vessel", vessel);
   out.vessel = std::move(vessel.grid);
@@ -124,7 +135,9 @@ void add_vessel_walls(const config::CaseConfig& c, BlenderWorld& world, std::vec
                       const VesselGrids& grids) {
   const int wall_material = c.blender->wall_material_index;  // resolved by the case reader
   world.grid_spacing = grid_spacing(c);
-  world.free_volume = geometry::free_volume(grids.vessel) - (grids.has_baffle ? geometry::solid_volume(grids.baffle) : 0.0);
+  const std::vector<geometry::FacePlane> fixed_planes = geometry::vessel_fixed_planes(c.blender->vessel);
+  world.free_volume = geometry::free_volume(grids.vessel, fixed_planes) -
+                      (grids.has_baffle ? geometry::solid_volume(grids.baffle) : 0.0);
   world.closed_form_volume = grids.closed_form_volume;
   world.grid_bytes = geometry::memory_bytes(grids.vessel) + (grids.has_baffle ? geometry::memory_bytes(grids.baffle) : 0);
   for (const geometry::SdfGrid& g : grids.bodies) {
@@ -140,6 +153,13 @@ void add_vessel_walls(const config::CaseConfig& c, BlenderWorld& world, std::vec
       world.model.walls.push_back(rotating_plane_wall(f, "vessel face " + std::to_string(face++), wall_material));
   } else {
     world.model.walls.push_back(rotating_grid_wall(grids.vessel, "vessel", wall_material, true));
+  }
+  // The drum's fixed end plates: planes at rest in the lab frame (velocity
+  // zero, no drive torque), where the vessel's grid is open.
+  for (std::size_t k = 0; k < fixed_planes.size(); ++k) {
+    WallInput w = rotating_plane_wall(fixed_planes[k], k == 0 ? "end plate -x" : "end plate +x", wall_material);
+    w.spec.rotating = false;
+    world.model.walls.push_back(std::move(w));
   }
   if (grids.has_baffle && c.blender->baffle_walls == "solids") {
     // As for the planes: the grid still serves the filling, the free volume
@@ -179,11 +199,12 @@ struct Site {
 
 // Simple-cubic lattice sites in the free volume, lowest first (z outermost),
 // each at least 0.55 of the largest diameter (plus 2 % of the mean) from the
-// vessel, the baffle and the [[body]]s; the lowest `wanted` of them (fewer if fewer fit).
+// vessel (its fixed end plates too), the baffle and the [[body]]s; the lowest `wanted` of them (fewer if fewer fit).
 std::vector<Site> lattice_sites(const config::BlenderConfig& b, const VesselGrids& grids, long wanted) {
   const double d = b.diameter, d_max = d * (1.0 + b.polydispersity);
   const double pitch = 1.08 * d_max;
   const geometry::BoundingBox box = geometry::vessel_bounds(b.vessel);
+  const std::vector<geometry::FacePlane> fixed_planes = geometry::vessel_fixed_planes(b.vessel);
   std::vector<Site> sites;
   for (double z = box.lo.z() + 0.5 * pitch; z < box.hi.z(); z += pitch)
     for (double y = box.lo.y() + 0.5 * pitch; y < box.hi.y(); y += pitch)
@@ -191,6 +212,10 @@ std::vector<Site> lattice_sites(const config::BlenderConfig& b, const VesselGrid
         const Vec3 p{x, y, z};
         const auto sv = geometry::sample_grid(grids.vessel.shape, grids.vessel.phi.data(), grids.vessel.grad.data(), p);
         if (!sv.inside || sv.phi < 0.55 * d_max + 0.02 * d) continue;
+        const auto near_plane = [&](const geometry::FacePlane& f) {
+          return (Eigen::Vector3d(x, y, z) - f.point).dot(f.normal) < 0.55 * d_max + 0.02 * d;
+        };
+        if (std::any_of(fixed_planes.begin(), fixed_planes.end(), near_plane)) continue;
         // The fill is laid at rest (t = 0), where fixed and turning bodies
         // are both where the case placed them.
         const auto too_near = [&](const geometry::SdfGrid& g) {

@@ -18,6 +18,7 @@
 #include "geometry/exact_surfaces.hpp"
 #include "geometry/stl_export.hpp"
 #include "geometry/surface_export.hpp"
+#include "geometry/vessel.hpp"
 
 namespace tumble::app {
 namespace {
@@ -65,7 +66,8 @@ int run_geometry() {
   const VesselGrids g = make_vessel_grids(c);
   for (const std::string& line : g.cache_notes) std::printf("%s\n", line.c_str());
   make_directories(dir);
-  const double vessel = geometry::free_volume(g.vessel);
+  const std::vector<geometry::FacePlane> fixed_planes = geometry::vessel_fixed_planes(c.blender->vessel);
+  const double vessel = geometry::free_volume(g.vessel, fixed_planes);
   const double baffle = g.has_baffle ? geometry::solid_volume(g.baffle) : 0.0;
   double bodies = 0;  // the [[body]]s' material, as the run's free volume takes it off
   for (const geometry::SdfGrid& b : g.bodies) bodies += geometry::solid_volume(b);
@@ -74,6 +76,10 @@ int run_geometry() {
   std::printf("inner volume: %.4f L from the grid, %.4f L closed form (%+.3f %%)\n", (vessel - baffle - bodies) * 1e3,
               g.closed_form_volume * 1e3, 100.0 * ((vessel - baffle - bodies) / g.closed_form_volume - 1.0));
   geometry::write_zero_surface_vtk(g.vessel, dir + "/vessel_surface.vtk");
+  if (!fixed_planes.empty())
+    std::printf("end plates: %zu plane walls fixed in the lab frame, at x = %.4g and %.4g m; the vessel grid is open "
+                "there (its surface and slices show no ends)\n",
+                fixed_planes.size(), fixed_planes.front().point.x(), fixed_planes.back().point.x());
   std::string title = "tumble geometry: " + c.path;
   for (const std::string& o : geometry_options.overrides) title += (title.find(" with ") == std::string::npos ? " with " : ", ") + o;
   std::string unlabelled;
@@ -99,7 +105,11 @@ int run_geometry() {
   }
   if (!unlabelled.empty()) std::printf("note: slices drawn without their labels (%s)\n", unlabelled.c_str());
   // The exact surfaces (what the snapshots show turning), as binary STL.
-  for (const BodySurface& s : body_surfaces(*c.blender)) {
+  const std::vector<BodySurface> surfaces = body_surfaces(*c.blender);
+  geometry::SurfaceMesh plates;  // the fixed end plates, which close the vessel's open surface
+  for (const BodySurface& s : surfaces)
+    if (s.on_axis) plates = s.mesh;
+  for (const BodySurface& s : surfaces) {
     const std::string file = dir + "/" + surface_file_stem(s.name) + ".stl";
     const auto bytes = geometry::write_binary_stl(
         s.mesh, s.name + " of " + c.path + (s.rotating ? " (body frame, m)" : " (lab frame, m)"), file);
@@ -107,7 +117,13 @@ int run_geometry() {
                 bytes / 1000.0, file.c_str());
     // The vessel's and a body's mesh are closed surfaces; the baffle's pieces overlap
     // where the blades enter the shaft, so their sum is not its volume.
-    if (s.name != "baffle") std::printf(", enclosing %.4f L", std::fabs(geometry::enclosed_volume(s.mesh)) * 1e3);
+    // With fixed end plates the vessel's surface is an open tube: the two
+    // together enclose the free volume, the plates alone nothing.
+    if (s.name == "vessel" && !plates.triangles.empty())
+      std::printf(", open at its ends; with the end plates enclosing %.4f L",
+                  std::fabs(geometry::enclosed_volume(s.mesh) + geometry::enclosed_volume(plates)) * 1e3);
+    else if (s.name != "baffle" && !s.on_axis)
+      std::printf(", enclosing %.4f L", std::fabs(geometry::enclosed_volume(s.mesh)) * 1e3);
     std::printf("\n");
   }
   std::printf("surfaces and slices written to %s/\n", dir.c_str());

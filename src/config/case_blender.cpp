@@ -3,6 +3,7 @@
 // module's (the assumed 14-litre tote and the study's five-bladed baffle);
 // the geometry validators have the last word, their messages prefixed with
 // the table they concern.
+#include <cmath>
 #include <limits>
 
 #include "config/case_sections.hpp"
@@ -16,6 +17,15 @@ void read_drive(const Section& b, BlenderConfig& bc, const CaseConfig& c) {
   const geometry::BoundingBox box = geometry::vessel_bounds(bc.vessel);
   bc.axis_offset_deg = b.number("axis_offset_deg", geometry::default_axis(bc.vessel).offset_deg, Range::closed(-180, 180));
   bc.axis_height = b.optional_number("axis_height", Range::open(box.lo.z(), box.hi.z()));
+  // Fixed end plates stay perpendicular to the axis only if the drum turns
+  // about its own axis; turned about another, the shell would sweep through them.
+  const auto* drum = std::get_if<geometry::DrumParams>(&bc.vessel);
+  if (drum && drum->ends == geometry::DrumEnds::fixed) {
+    const char* why = "a drum with end_caps = \"fixed\" must turn about its own axis (body x through z = 0): its end "
+                      "plates stay still in the lab frame, perpendicular to that axis";
+    if (std::fmod(std::abs(bc.axis_offset_deg), 180.0) != 0.0) b.fail("axis_offset_deg", std::string(why) + "; give 0");
+    if (bc.axis_height && *bc.axis_height != 0.0) b.fail("axis_height", std::string(why) + "; give 0 or leave it out");
+  }
   bc.rpm = b.number("rpm", bc.rpm, Range::above(0));
   bc.ramp_time = b.number("ramp_time", bc.ramp_time, Range::at_least(0));
   bc.revolutions = b.number("revolutions", bc.revolutions, Range::above(0));

@@ -79,10 +79,19 @@ geometry::DrumParams read_drum(const Section& v) {
   geometry::DrumParams p;
   p.radius = v.number("radius", p.radius, Range::above(0));
   p.length = v.number("length", p.length, Range::above(0));
-  p.end_caps = v.boolean("end_caps", p.end_caps);
-  if (!p.end_caps)
-    v.fail("end_caps", "an open drum is not supported (the beads would run out of its ends; fixed end plates are not "
-                       "built yet): leave end_caps = true");
+  // true / "turning": caps turning with the drum; "fixed": plates at rest in
+  // the lab frame. false / "open" is refused: nothing would keep the beads in.
+  const toml::node* ends = v.has("end_caps") ? v.table().get("end_caps") : nullptr;
+  const std::string open_drum = "an open drum is not supported (its beads would run out of the ends; discharge is not "
+                                "modelled): give end_caps = \"fixed\" for end plates that stay still while the drum "
+                                "turns, or true (\"turning\") for caps turning with it";
+  if (ends && ends->is_boolean()) {
+    if (!v.boolean("end_caps", true)) v.fail("end_caps", open_drum);
+  } else {
+    const std::string kind = v.choice("end_caps", "turning", {"turning", "fixed", "open"});
+    if (kind == "open") v.fail("end_caps", open_drum);
+    if (kind == "fixed") p.ends = geometry::DrumEnds::fixed;
+  }
   p.lifters = static_cast<int>(v.integer("lifters", p.lifters, 0, 64));
   p.lifter_height = v.number("lifter_height", p.lifter_height, Range::open(0, p.radius));
   p.lifter_width = v.number("lifter_width", p.lifter_width, Range::open(0, 2 * p.radius));
@@ -96,14 +105,15 @@ geometry::DrumParams read_drum(const Section& v) {
   return p;
 }
 
-geometry::MeshVesselParams read_mesh(const Section& v, const CaseConfig& c) {
-  // `inside` is read before the file is loaded, so that its refusal comes
-  // first, as before the placement keys were shared with [[body]].
+geometry::MeshVesselParams read_mesh(const Section& v, CaseConfig& c) {
+  // "walls": the mesh is the vessel's material (a body with wall thickness)
+  // and the cavity it encloses is free; the grid finds the cavity, and its
+  // errors (none, or several) name this key.
   const std::string inside = v.choice("inside", "free", {"free", "walls"});
-  if (inside == "walls")
-    v.fail("inside", "a mesh enclosing the walls' material is not supported yet (its free volume would need telling "
-                     "the vessel's cavity from the space around it): give the surface of the cavity, inside = \"free\"");
-  return read_placed_mesh(v, c);
+  geometry::MeshVesselParams m = read_placed_mesh(v, c);
+  m.walls_inside = inside == "walls";
+  c.sources.where["vessel.inside"] = v.where("inside");
+  return m;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "geometry/sdf_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -18,8 +19,8 @@ std::string num(double v) {
 // Trapezoid weight of node i of n along one axis (in cells).
 double trapezoid(int i, int n) { return (i == 0 || i == n - 1) ? 0.5 : 1.0; }
 
-// sum over nodes of w * H(sign * phi / h) * h^3.
-double smoothed_heaviside_volume(const SdfGrid& g, double sign) {
+// sum over nodes of w * H(sign * min(phi, planes) / h) * h^3.
+double smoothed_heaviside_volume(const SdfGrid& g, double sign, const std::vector<FacePlane>& bounds = {}) {
   const GridShape& s = g.shape;
   const double h = s.spacing, inv_eps = 1.0 / h;
   double total = 0.0;
@@ -30,7 +31,12 @@ double smoothed_heaviside_volume(const SdfGrid& g, double sign) {
       double row = 0.0;
       const double* line = g.phi.data() + grid_node_index(s, 0, j, k);
       for (int i = 0; i < s.n[0]; ++i) {
-        const double x = sign * line[i] * inv_eps;
+        double phi = line[i];
+        if (!bounds.empty()) {
+          const Eigen::Vector3d p(s.origin[0] + h * i, s.origin[1] + h * j, s.origin[2] + h * k);
+          for (const FacePlane& f : bounds) phi = std::min(phi, (p - f.point).dot(f.normal));
+        }
+        const double x = sign * phi * inv_eps;
         // erfc(6) ~ 2e-17: beyond 6 h the step is 0 or 1 to double precision.
         const double hv = x > 6.0 ? 1.0 : (x < -6.0 ? 0.0 : 0.5 * (1.0 + std::erf(x)));
         row += trapezoid(i, s.n[0]) * hv;
@@ -110,6 +116,9 @@ GridSample sample(const SdfGrid& g, const Eigen::Vector3d& p) {
 
 double free_volume(const SdfGrid& g) { return smoothed_heaviside_volume(g, 1.0); }
 double solid_volume(const SdfGrid& g) { return smoothed_heaviside_volume(g, -1.0); }
+double free_volume(const SdfGrid& g, const std::vector<FacePlane>& bounds) {
+  return smoothed_heaviside_volume(g, 1.0, bounds);
+}
 
 std::size_t memory_bytes(const SdfGrid& g) {
   return (g.phi.capacity() + g.grad.capacity()) * sizeof(double);

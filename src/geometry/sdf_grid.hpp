@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "geometry/bounding_box.hpp"
+#include "geometry/face_plane.hpp"
 #include "geometry/grid_sampling.hpp"
 #include "geometry/solid.hpp"
 
@@ -44,6 +45,15 @@ GridSample sample(const SdfGrid& g, const Eigen::Vector3d& p);
 // cut it straight, at least ~4 h inside the node box.
 double free_volume(const SdfGrid& g);
 double solid_volume(const SdfGrid& g);
+
+// free_volume of the part of the free set on the free side of every plane
+// in `bounds` (the drum's fixed end plates, walls of their own that the
+// grid leaves open): the same sum over min(phi, distance to each plane).
+// The minimum is the intersection's distance, exact inside and a bound
+// outside (solid.hpp), with an exact zero set, so the sum keeps its second
+// order; each plane must cut the node box at least ~4 h inside its edge.
+// No planes: free_volume(g), bitwise.
+double free_volume(const SdfGrid& g, const std::vector<FacePlane>& bounds);
 
 // Bytes held by the node arrays (what a device copy of them will need).
 std::size_t memory_bytes(const SdfGrid& g);

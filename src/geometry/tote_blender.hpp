@@ -4,6 +4,7 @@
 // origin on the centre line at the bin/hopper junction. Metres.
 #pragma once
 #include "geometry/bounding_box.hpp"
+#include "geometry/face_plane.hpp"
 #include "geometry/solid.hpp"
 
 #include <vector>
@@ -38,10 +39,6 @@ CavityMesh tote_cavity_mesh(const ToteParams& p);
 // cavity is their intersection, so inside it the distance to the walls is
 // the least of the plane distances, and a sphere in an edge or a corner
 // overlaps each face it touches (the "planes" vessel walls of a case).
-struct FacePlane {
-  Eigen::Vector3d point;
-  Eigen::Vector3d normal;
-};
 std::vector<FacePlane> tote_face_planes(const ToteParams& p);
 
 // The walls: the complement of the cavity, positive in the free volume,

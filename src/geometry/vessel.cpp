@@ -46,6 +46,13 @@ SolidPtr make_vessel_walls(const VesselParams& v) {
                     v);
 }
 
+SdfGrid voxelise_vessel(const VesselParams& v, double spacing) {
+  const BoundingBox region = vessel_bounds(v);
+  const auto* mesh = std::get_if<MeshVesselParams>(&v);
+  if (mesh && mesh->walls_inside) return voxelise_mesh_walls(*mesh, region, spacing, 5 * spacing);
+  return voxelise(*make_vessel_walls(v), region, spacing, 5 * spacing);
+}
+
 BoundingBox vessel_bounds(const VesselParams& v) {
   return std::visit(Overloaded{[](const ToteParams& p) { return tote_bounds(p); },
                                [](const BohleToteParams& p) { return bohle_tote_bounds(p); },
@@ -96,7 +103,8 @@ std::string canonical_text(const VesselParams& v) {
                  },
                  [&](const DrumParams& p) {
                    return type + line("drum.radius", p.radius) + line("drum.length", p.length) +
-                          "drum.end_caps=" + (p.end_caps ? "true" : "false") + "\n" +
+                          // "true" as before fixed plates existed, so turning drums keep their cached grids.
+                          "drum.end_caps=" + (p.ends == DrumEnds::fixed ? "fixed" : "true") + "\n" +
                           "drum.lifters=" + std::to_string(p.lifters) + "\n" + line("drum.lifter_height", p.lifter_height) +
                           line("drum.lifter_width", p.lifter_width);
                  },
@@ -107,7 +115,8 @@ std::string canonical_text(const VesselParams& v) {
                    const Eigen::Vector3d& t = p.placement.translation;
                    return type + "mesh.content_fnv1a64=" + p.content_hash + "\n" + line("mesh.scale", p.placement.scale) +
                           line("mesh.rx", r.x()) + line("mesh.ry", r.y()) + line("mesh.rz", r.z()) + line("mesh.tx", t.x()) +
-                          line("mesh.ty", t.y()) + line("mesh.tz", t.z());
+                          line("mesh.ty", t.y()) + line("mesh.tz", t.z()) +
+                          (p.walls_inside ? "mesh.inside=walls\n" : "");  // absent for "free", as before it existed
                  }},
       v);
 }
@@ -142,6 +151,16 @@ double picture_extent(const VesselParams& v, double axis_height) {
     reach = std::max(reach, c.norm());
   }
   return 1.25 * 2.0 * reach;
+}
+
+std::vector<FacePlane> vessel_fixed_planes(const VesselParams& v) {
+  if (const auto* d = std::get_if<DrumParams>(&v)) return drum_end_plates(*d);
+  return {};
+}
+
+SurfaceMesh vessel_fixed_surface(const VesselParams& v) {
+  if (const auto* d = std::get_if<DrumParams>(&v)) return drum_end_plates_surface(*d);
+  return {};
 }
 
 std::optional<std::vector<FacePlane>> vessel_face_planes(const VesselParams& v) {

@@ -15,6 +15,7 @@
 #include "geometry/double_cone.hpp"
 #include "geometry/drum.hpp"
 #include "geometry/mesh_vessel.hpp"
+#include "geometry/sdf_grid.hpp"
 #include "geometry/surface_export.hpp"
 #include "geometry/tote_blender.hpp"
 #include "geometry/v_blender.hpp"
@@ -31,10 +32,16 @@ std::string vessel_type(const VesselParams& v);
 void validate(const VesselParams& v);
 
 // Negative in (and beyond) the walls, positive in the free volume; exact in
-// the free volume for every built-in shape (see each one's header).
+// the free volume for every built-in shape (see each one's header). A mesh
+// with inside = "walls" has none (std::logic_error): voxelise_vessel.
 SolidPtr make_vessel_walls(const VesselParams& v);
 
 BoundingBox vessel_bounds(const VesselParams& v);
+
+// The vessel's grid at this spacing over vessel_bounds grown by 5 spacings:
+// the walls solid voxelised, or for a mesh enclosing the walls' material
+// (inside = "walls") its cavity found on the grid (voxelise_mesh_walls).
+SdfGrid voxelise_vessel(const VesselParams& v, double spacing);
 
 double vessel_volume_closed_form(const VesselParams& v);
 
@@ -58,6 +65,15 @@ VesselAxis default_axis(const VesselParams& v);
 // Side of the square pattern pictures, m: wide enough for the vessel turned
 // any way about the axis centre, with a 25 % margin.
 double picture_extent(const VesselParams& v, double axis_height);
+
+// Walls of the vessel that stay still in the lab frame while it turns: the
+// drum's fixed end plates (drum_end_plates; the same planes in the body
+// frame, the axis being the drum's own), empty for every other vessel. The
+// vessel's grid leaves them out (it is open there), so the free volume is
+// free_volume(grid, these planes) and the fill keeps clear of them.
+std::vector<FacePlane> vessel_fixed_planes(const VesselParams& v);
+// Their surface (discs), normals into the free volume; empty if none.
+SurfaceMesh vessel_fixed_surface(const VesselParams& v);
 
 // The exact face planes of a polyhedral vessel ("planes" vessel walls):
 // only the Gallay tote has them.

@@ -10,6 +10,7 @@ set(blender_host_sources
   rotating_blender_test.cpp
   symmetry_test.cpp
   mesh_body_fill_test.cpp
+  drum_end_plates_test.cpp
   ../support/tote_world.cpp
   ../support/tote_grid.cpp)
 target_sources(tumble_tests PRIVATE ${blender_host_sources})

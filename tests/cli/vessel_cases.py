@@ -2,8 +2,10 @@
 """cli_vessel_cases: every built-in vessel's case fills and runs, exports a
 clean STL, and a CAD vessel read back from the tote's STL fills like the tote.
 
-- cases/{bohle,v_blender,double_cone,drum}_small.toml and the CAD example
-  cases/mesh_bin/hex_bin.toml (an ASCII STL in mm), each cut to a short
+- cases/{bohle,v_blender,double_cone,drum,drum_fixed_ends}_small.toml and
+  the CAD examples cases/mesh_bin/hex_bin.toml (an ASCII STL in mm) and
+  cases/mesh_shell/shell_drum.toml (a vessel body with 10 mm walls, inside =
+  "walls": the free volume is the cavity it encloses), each cut to a short
   settle and 0.02 revolutions with --set: the run exits 0, prints its
   filling and the grid's free volume within 1 % of the closed form (the
   2 mm grid's smoothing, sdf_grid.hpp), and writes mixing.csv;
@@ -11,6 +13,9 @@ clean STL, and a CAD vessel read back from the tote's STL fills like the tote.
   whose size is 84 + 50 n, every normal of unit length and agreeing with
   its corners' order, no zero-area triangle, the enclosed volume (divergence
   theorem) within 0.3 % of the closed form (96-gons inscribed in circles);
+  the drum with fixed ends writes its open shell and end_plates.stl, which
+  together enclose it; shell_drum's vessel.stl is its mesh, which encloses
+  the material (outer prism less the cavity) instead;
 - the tiny blender case without its baffle, and the same with [vessel]
   type = "mesh" reading the vessel.stl `tumble geometry` wrote for it
   (relative to the case file), fill the same number of beads from the same
@@ -38,9 +43,12 @@ def read_stl(path):
     return len(data), n, tris
 
 
-def check_stl(path, closed_form, what):
-    size, n, tris = read_stl(path)
-    check(size == 84 + 50 * n and n > 0, f"{what}: {n} triangles, {size} bytes = 84 + 50 n")
+def check_stl(paths, closed_form, what):
+    tris = []
+    for path in paths:  # pieces that together make one closed surface
+        size, n, part = read_stl(path)
+        check(size == 84 + 50 * n and n > 0, f"{what}: {os.path.basename(path)}: {n} triangles, {size} bytes = 84 + 50 n")
+        tris += part
     bad_normal = zero_area = 0
     six_v = 0.0
     for t in tris:
@@ -66,7 +74,15 @@ def volumes(out):
     return (float(m.group(1)), float(m.group(2))) if m else (None, None)
 
 
-for case_name in ("bohle_small", "v_blender_small", "double_cone_small", "drum_small", "mesh_bin/hex_bin"):
+# shell_drum's mesh encloses its material: 48-gons of circumradius 110 mm
+# (170 mm long) less 100 mm (150 mm long), n/2 r^2 sin(2 pi/n) each.
+def ngon_prism(r, length, n=48):
+    return n / 2 * r * r * math.sin(2 * math.pi / n) * length
+
+
+SHELL_MATERIAL = (ngon_prism(0.110, 0.170) - ngon_prism(0.100, 0.150)) * 1e3  # L
+for case_name in ("bohle_small", "v_blender_small", "double_cone_small", "drum_small", "drum_fixed_ends_small",
+                  "mesh_bin/hex_bin", "mesh_shell/shell_drum"):
     case = os.path.join(clitest.REPO, "cases", case_name + ".toml")
     name = os.path.basename(case_name)
     rc, out, err = ctx.run(["run", case, "--out", ctx.path(name), *ctx.blender_args(), *SHORT], timeout=300)
@@ -78,7 +94,20 @@ for case_name in ("bohle_small", "v_blender_small", "double_cone_small", "drum_s
     rc, out, err = ctx.run(["geometry", case, "--out", ctx.path(name + "-geometry"), *ctx.blender_args()], timeout=300)
     check(rc == 0, f"{name}: tumble geometry exits 0")
     if rc == 0 and exact:
-        check_stl(ctx.path(name + "-geometry", "vessel.stl"), exact * 1e-3, f"{name} vessel.stl")
+        stl = [ctx.path(name + "-geometry", "vessel.stl")]
+        if name == "drum_fixed_ends_small":
+            check("end plates: 2 plane walls fixed in the lab frame" in out, f"{name}: tumble geometry names the end plates")
+            stl.append(ctx.path(name + "-geometry", "end_plates.stl"))
+        check_stl(stl, (SHELL_MATERIAL if name == "shell_drum" else exact) * 1e-3, f"{name} vessel.stl")
+
+# inside = "walls" with a mesh that encloses no cavity (the hex bin, a plain
+# solid): refused (exit 2) naming the case file, the line and the key.
+shell_case = os.path.join(clitest.REPO, "cases", "mesh_shell", "shell_drum.toml")
+inside_line = next(i for i, text in enumerate(open(shell_case), 1) if text.startswith("inside"))
+rc, out, err = ctx.run(["run", shell_case, "--out", ctx.path("no_cavity"), *ctx.blender_args(), *SHORT,
+                        "--set", "vessel.mesh=../mesh_bin/hex_bin.stl"])
+check(rc == 2 and f"shell_drum.toml:{inside_line}: [vessel] inside = \"walls\": the mesh encloses no cavity" in err,
+      f"a mesh without a cavity is refused at its key (rc {rc}: {err.strip()[-300:]})")
 
 # The tote through STL and back.
 tiny = open(clitest.TINY_BLENDER).read().replace("count = 300", "fill_fraction = 0.05")

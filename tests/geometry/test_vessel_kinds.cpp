@@ -126,6 +126,61 @@ TEST_CASE("drum with lifters: voxelised volume within 0.5 percent of the cylinde
   CHECK(s->distance(V(0.0, 0.07, 0)) == Approx(0.03).epsilon(1e-12));  // between lifters, 30 mm from the wall (the caps 75 mm)
 }
 
+TEST_CASE("drum with fixed end plates: an open grid whose free volume between the plates is the closed form", "[geometry]") {
+  DrumParams p;
+  p.lifters = 6;
+  DrumParams turning = p;
+  p.ends = DrumEnds::fixed;
+  // The plates close the same cylinder: the same pi R^2 L - n L A.
+  CHECK(vessel_volume_closed_form(p) == vessel_volume_closed_form(turning));
+  const std::vector<FacePlane> plates = vessel_fixed_planes(p);
+  REQUIRE(plates.size() == 2);
+  CHECK(plates[0].point.x() == -0.075);
+  CHECK(plates[0].normal == V(1, 0, 0));
+  CHECK(plates[1].point.x() == 0.075);
+  CHECK(plates[1].normal == V(-1, 0, 0));
+  CHECK(vessel_fixed_planes(turning).empty());
+
+  // The turning walls have no ends: on the axis 2 mm inside a plate, and
+  // 10 mm beyond it, the nearest wall is a lifter's face (r = 85 mm), where
+  // the turning drum's cap is 2 mm away.
+  const SolidPtr s = make_vessel_walls(p);
+  CHECK(s->distance(V(0.073, 0, 0)) == Approx(0.085).epsilon(1e-12));
+  CHECK(s->distance(V(0.085, 0, 0)) == Approx(0.085).epsilon(1e-12));
+  CHECK(make_vessel_walls(turning)->distance(V(0.073, 0, 0)) == Approx(0.002).epsilon(1e-12));
+
+  // The grid: its own free volume runs out through the open ends to the
+  // node box (5 spacings past each plate: (L + 10 h) / L = 1.13 of the
+  // drum), and between the plates it is the closed form within the bound
+  // of the turning drum's test (0.5 %).
+  const double h = 0.002;
+  const SdfGrid g = voxelise_vessel(p, h);
+  const double exact = vessel_volume_closed_form(p), open = free_volume(g), between = free_volume(g, plates);
+  std::printf("[geometry] drum, fixed ends, at 2 mm: free volume %.5f L between the plates, %.5f L in the whole open "
+              "grid, %.5f L closed form, relative error %+.2e\n",
+              between * 1e3, open * 1e3, exact * 1e3, (between - exact) / exact);
+  CHECK(open > 1.1 * exact);
+  CHECK(std::abs(between / exact - 1.0) < 0.005);
+  // The turning drum's grid measured with no planes is bitwise the old figure.
+  const SdfGrid gt = voxelise_vessel(turning, h);
+  CHECK(free_volume(gt, {}) == free_volume(gt));
+
+  // Surfaces: the shell is an open tube and the plates two 96-gon fans at
+  // x = +-L/2; together they enclose the closed form (96-gons lose 0.07 %).
+  const SurfaceMesh tube = vessel_surface(p), discs = vessel_fixed_surface(p);
+  CHECK(discs.triangles.size() == 2 * 96);
+  for (const auto& t : discs.triangles)
+    for (int c : t) CHECK(std::abs(discs.vertices[c].x()) == Approx(0.075).epsilon(1e-12));
+  CHECK(tube.triangles.size() + discs.triangles.size() == vessel_surface(turning).triangles.size());
+  const double enclosed = enclosed_volume(tube) + enclosed_volume(discs);
+  CHECK(enclosed < 0);  // normals into the free volume
+  CHECK(std::abs(-enclosed / exact - 1.0) < 2e-3);
+  CHECK(vessel_fixed_surface(turning).triangles.empty());
+  // The cache keys differ, and the turning drum's is the one it had.
+  CHECK(canonical_text(VesselParams{p}) != canonical_text(VesselParams{turning}));
+  CHECK(canonical_text(VesselParams{turning}).find("drum.end_caps=true\n") != std::string::npos);
+}
+
 TEST_CASE("vessel parameters out of range name the parameter", "[geometry]") {
   BohleToteParams b;
   b.outlet_diameter = 0.3;

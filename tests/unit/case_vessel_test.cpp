@@ -72,7 +72,9 @@ TEST_CASE("bad [vessel] input is refused naming file, line and key", "[config][u
   fails("[vessel]\ntype = \"double_cone\"\nend_radius = 0.2\n", "end_radius", "must be < radius");
   fails("[vessel]\ntype = \"bohle_tote\"\noutlet_diameter = 0.3\n", "outlet_diameter", "must be < hopper_diameter");
   fails("[vessel]\ntype = \"drum\"\nlifters = 40\nlifter_width = 0.03\n", "lifter_width", "overlap");
-  fails("[vessel]\ntype = \"drum\"\nend_caps = false\n", "end_caps", "not supported");
+  fails("[vessel]\ntype = \"drum\"\nend_caps = false\n", "end_caps", "an open drum is not supported");
+  fails("[vessel]\ntype = \"drum\"\nend_caps = \"open\"\n", "end_caps", "give end_caps = \"fixed\"");
+  fails("[vessel]\ntype = \"drum\"\nend_caps = \"glass\"\n", "end_caps", "must be one of \"turning\", \"fixed\"");
   fails("[vessel]\ntype = \"mesh\"\nmesh = \"no_such.stl\"\n", "mesh =", "no such mesh file");
   fails("[vessel]\ntype = \"drum\"\n\n[baffle]\nblades = 3\n", "[baffle]", "designed for the Gallay tote");
   const std::string planes = replaced(with_vessel("[vessel]\ntype = \"drum\"\n"), "[blender]\n", "[blender]\nvessel_walls = \"planes\"\n");
@@ -80,6 +82,25 @@ TEST_CASE("bad [vessel] input is refused naming file, line and key", "[config][u
                     Catch::Contains("p.toml" + line_tag(planes, "vessel_walls")) && Catch::Contains("only the Gallay tote"));
   const std::string high = replaced(with_vessel("[vessel]\ntype = \"drum\"\n"), "[blender]\n", "[blender]\naxis_height = 0.5\n");
   CHECK_THROWS_WITH(read_case_text(high, "h.toml"), Catch::Contains("axis_height = 0.5: must be in"));
+}
+
+TEST_CASE("a drum's end_caps: true or \"turning\" turn with it, \"fixed\" stay still; fixed needs the drum's own axis",
+          "[config][unit]") {
+  const auto ends = [](const std::string& value) {
+    const CaseConfig c = read_case_text(with_vessel("[vessel]\ntype = \"drum\"\nend_caps = " + value + "\n"), "d.toml");
+    return std::get<geometry::DrumParams>(c.blender->vessel).ends;
+  };
+  CHECK(ends("true") == geometry::DrumEnds::turning);
+  CHECK(ends("\"turning\"") == geometry::DrumEnds::turning);
+  CHECK(ends("\"fixed\"") == geometry::DrumEnds::fixed);
+  const std::string fixed = with_vessel("[vessel]\ntype = \"drum\"\nend_caps = \"fixed\"\n");
+  const std::string turned = replaced(fixed, "[blender]\n", "[blender]\naxis_offset_deg = 30\n");
+  CHECK_THROWS_WITH(read_case_text(turned, "t.toml"), Catch::Contains("t.toml" + line_tag(turned, "axis_offset_deg")) &&
+                                                          Catch::Contains("must turn about its own axis"));
+  const std::string raised = replaced(fixed, "[blender]\n", "[blender]\naxis_height = 0.01\n");
+  CHECK_THROWS_WITH(read_case_text(raised, "r.toml"), Catch::Contains("r.toml" + line_tag(raised, "axis_height")) &&
+                                                          Catch::Contains("must turn about its own axis"));
+  CHECK_NOTHROW(read_case_text(replaced(fixed, "[blender]\n", "[blender]\naxis_offset_deg = 180\n"), "f.toml"));
 }
 
 TEST_CASE("--resume's case diff sees a changed vessel", "[config][unit]") {
