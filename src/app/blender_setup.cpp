@@ -14,8 +14,10 @@
 #include "config/model_builder.hpp"
 #include "core/error.hpp"
 #include "geometry/baffle.hpp"
+#include "geometry/body_clearance.hpp"
 #include "geometry/canonical_text.hpp"
 #include "geometry/grid_cache.hpp"
+#include "geometry/material_volume.hpp"
 #include "geometry/mesh_solid.hpp"
 #include "geometry/sdf_grid.hpp"
 #include "geometry/tote_blender.hpp"
@@ -50,7 +52,69 @@ double grid_host_bytes(const geometry::BoundingBox& region, double h, double mar
   return 32.0 * nodes;
 }
 
+std::string mm_point(const Eigen::Vector3d& p) {
+  char text[96];
+  std::snprintf(text, sizeof text, "(%.4g, %.4g, %.4g) mm", p.x() * 1e3, p.y() * 1e3, p.z() * 1e3);
+  return text;
+}
+
+// Each [[body]] against the vessel's walls (geometry/body_clearance). A body
+// fixed in the lab frame sees the walls turn round it: its surface, sampled
+// at s = min(grid spacing, largest bead radius) and turned through a whole
+// revolution in steps of at most s at every point, must keep a bead radius
+// from them, or the walls would sweep through it and the beads between.
+// A turning body is checked at angle 0 only (it keeps its place in the
+// vessel) and only for reaching the free volume: it may be fixed into the
+// walls, as a baffle's shaft is into the tote's.
+void check_body_clearance(const config::CaseConfig& c, const geometry::SdfGrid& vessel) {
+  const auto& b = *c.blender;
+  const double r_max = 0.5 * b.diameter * (1.0 + b.polydispersity);
+  const double step = std::min(grid_spacing(c), r_max);
+  const Vec3 a = rotation_axis(b);
+  const Eigen::Vector3d axis(a.x, a.y, a.z), centre(0.0, 0.0, b.axis_z());
+  for (std::size_t k = 0; k < b.bodies.size(); ++k) {
+    const config::MeshBodyConfig& body = b.bodies[k];
+    const std::string where = body.where + " mesh (\"" + body.name + "\", " +
+                              (body.rotating ? "turning with the vessel" : "fixed in the lab frame: rotating = false") + ")";
+    const std::vector<Eigen::Vector3d> points = geometry::surface_samples(*body.mesh.mesh, step);
+    const geometry::Clearance found = geometry::vessel_clearance(vessel, points, axis, centre, step, !body.rotating);
+    if (body.rotating) {
+      const geometry::ClearanceSample& s = found.greatest;
+      if (s.phi <= 0.0)
+        throw InputError(where + ": no point of the body lies in the vessel's free volume (of " +
+                         std::to_string(found.samples) + " points on its surface, the freest, " + mm_point(s.point) +
+                         ", is " + format_mm(-s.phi) + " inside the walls" + (s.in_grid ? "" : " or beyond them") +
+                         "): the body is in the walls or outside the vessel. Check scale (the file's unit in m), "
+                         "translation and rotation_deg");
+      continue;
+    }
+    const geometry::ClearanceSample& s = found.least;
+    if (s.phi >= r_max) continue;
+    // Beyond the vessel's grid the depth is only estimated (body_clearance: the
+    // nearest box point's distance less the way to the box).
+    const std::string depth = !s.in_grid   ? "lies outside the vessel's grid, about " + format_mm(-s.phi) + " into the walls"
+                              : s.phi < 0.0 ? "lies " + format_mm(-s.phi) + " into the walls"
+                                            : "comes within " + format_mm(s.phi) + " of the walls";
+    char angle[32];
+    std::snprintf(angle, sizeof angle, "%.1f deg", s.angle * 180.0 / M_PI);
+    throw InputError(where + ": the turning vessel's walls pass through the body: when the vessel has turned " +
+                     angle + " about its axis, the body's point " + mm_point(s.point) + " (lab frame; " +
+                     mm_point(s.in_vessel) + " in the vessel frame) " + depth +
+                     ", and a fixed body must keep at least the largest bead radius (" + format_mm(r_max) +
+                     ") clear of the walls all round the turn. Move it towards the axis (translation), make it "
+                     "smaller (scale), or let it turn with the vessel (rotating = true)");
+  }
+}
+
 }  // namespace
+
+double material_volume(const VesselGrids& g) {
+  if (g.bodies.empty()) return g.has_baffle ? geometry::solid_volume(g.baffle) : 0.0;
+  std::vector<const geometry::SdfGrid*> solids;
+  if (g.has_baffle) solids.push_back(&g.baffle);
+  for (const geometry::SdfGrid& body : g.bodies) solids.push_back(&body);
+  return geometry::volume_taken(g.vessel, solids);
+}
 
 VesselGrids make_vessel_grids(const config::CaseConfig& c) {
   const auto& b = *c.blender;
@@ -95,6 +159,7 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
       });
   note("vessel", vessel);
   out.vessel = std::move(vessel.grid);
+  check_body_clearance(c, out.vessel);
   out.has_baffle = b.baffle_enabled;
   std::optional<geometry::BaffleParams> baffle;
   if (b.baffle_enabled) {
@@ -122,8 +187,10 @@ VesselGrids make_vessel_grids(const config::CaseConfig& c) {
   // The baffle exists only in the Gallay tote (config refuses it elsewhere).
   out.closed_form_volume = b.tote() ? geometry::vessel_volume_closed_form(*b.tote(), baffle)
                                     : geometry::vessel_volume_closed_form(b.vessel);
-  // A body's own closed form is its mesh's enclosed volume (overlapping
-  // bodies would be counted twice, here as in the grid's free volume).
+  // A body's own closed form is its mesh's enclosed volume: bodies that
+  // overlap each other or the walls are counted whole here, unlike in the
+  // grid's free volume (material_volume), which counts their union in the
+  // free volume.
   for (const config::MeshBodyConfig& body : b.bodies) out.closed_form_volume -= std::abs(body.mesh.report.signed_volume);
   return out;
 }
@@ -136,20 +203,20 @@ void add_vessel_walls(const config::CaseConfig& c, BlenderWorld& world, std::vec
   const int wall_material = c.blender->wall_material_index;  // resolved by the case reader
   world.grid_spacing = grid_spacing(c);
   const std::vector<geometry::FacePlane> fixed_planes = geometry::vessel_fixed_planes(c.blender->vessel);
-  world.free_volume = geometry::free_volume(grids.vessel, fixed_planes) -
-                      (grids.has_baffle ? geometry::solid_volume(grids.baffle) : 0.0);
+  world.free_volume = geometry::free_volume(grids.vessel, fixed_planes) - material_volume(grids);
   world.closed_form_volume = grids.closed_form_volume;
   world.grid_bytes = geometry::memory_bytes(grids.vessel) + (grids.has_baffle ? geometry::memory_bytes(grids.baffle) : 0);
-  for (const geometry::SdfGrid& g : grids.bodies) {
-    world.free_volume -= geometry::solid_volume(g);
-    world.grid_bytes += geometry::memory_bytes(g);
-  }
+  for (const geometry::SdfGrid& g : grids.bodies) world.grid_bytes += geometry::memory_bytes(g);
   if (c.blender->vessel_walls == "planes") {
     // The grid still serves the filling, the free volume and the checks; the
     // contacts come from the exact face planes (every face a particle
     // touches, in edges and corners too).
+    // Held in a named optional: a range-for over *temporary would iterate a
+    // vector already destroyed (the temporary's life is not extended through
+    // operator*).
+    const auto faces = geometry::vessel_face_planes(c.blender->vessel);  // the reader allows planes only where they exist
     int face = 0;
-    for (const geometry::FacePlane& f : *geometry::vessel_face_planes(c.blender->vessel))  // the reader allows planes only where they exist
+    for (const geometry::FacePlane& f : *faces)
       world.model.walls.push_back(rotating_plane_wall(f, "vessel face " + std::to_string(face++), wall_material));
   } else {
     world.model.walls.push_back(rotating_grid_wall(grids.vessel, "vessel", wall_material, true));

@@ -58,7 +58,17 @@ struct VesselGrids {
   // and size), and why a cache file present was not used.
   std::vector<std::string> cache_notes;
 };
+// Builds the grids; throws InputError for a [[body]] the vessel's walls
+// would pass through as it turns (a fixed body less than the largest bead
+// radius from them at any angle) or one with no part in the free volume.
 VesselGrids make_vessel_grids(const config::CaseConfig& c);
+
+// The part of the vessel grid's free volume that the baffle and the bodies
+// take: their union, each overlap and any part in the walls counted once
+// (geometry::volume_taken on the vessel's nodes); without [[body]]s the
+// baffle's own grid volume, as before bodies existed. The free volume a run
+// reports is the vessel grid's less this.
+double material_volume(const VesselGrids& g);
 
 // Species of every particle (indexed by global id) for a loading profile,
 // from positions in the body frame (indexed by id). Equal counts: the split

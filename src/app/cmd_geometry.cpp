@@ -69,12 +69,11 @@ int run_geometry() {
   const std::vector<geometry::FacePlane> fixed_planes = geometry::vessel_fixed_planes(c.blender->vessel);
   const double vessel = geometry::free_volume(g.vessel, fixed_planes);
   const double baffle = g.has_baffle ? geometry::solid_volume(g.baffle) : 0.0;
-  double bodies = 0;  // the [[body]]s' material, as the run's free volume takes it off
-  for (const geometry::SdfGrid& b : g.bodies) bodies += geometry::solid_volume(b);
+  const double taken = material_volume(g);  // the baffle's and the [[body]]s' union, as the run's free volume takes it off
   std::printf("vessel grid: %d x %d x %d nodes, spacing %.4g mm, %.1f MiB\n", g.vessel.shape.n[0], g.vessel.shape.n[1],
               g.vessel.shape.n[2], g.vessel.shape.spacing * 1e3, geometry::memory_bytes(g.vessel) / 1048576.0);
-  std::printf("inner volume: %.4f L from the grid, %.4f L closed form (%+.3f %%)\n", (vessel - baffle - bodies) * 1e3,
-              g.closed_form_volume * 1e3, 100.0 * ((vessel - baffle - bodies) / g.closed_form_volume - 1.0));
+  std::printf("inner volume: %.4f L from the grid, %.4f L closed form (%+.3f %%)\n", (vessel - taken) * 1e3,
+              g.closed_form_volume * 1e3, 100.0 * ((vessel - taken) / g.closed_form_volume - 1.0));
   geometry::write_zero_surface_vtk(g.vessel, dir + "/vessel_surface.vtk");
   if (!fixed_planes.empty())
     std::printf("end plates: %zu plane walls fixed in the lab frame, at x = %.4g and %.4g m; the vessel grid is open "

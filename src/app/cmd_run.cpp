@@ -91,12 +91,21 @@ int run_case(const RunOptions& o, const std::string& backend) {
   const InterruptGuard guard;
   PreparedRun run;
   const std::string dir = o.out_dir.empty() ? default_run_directory(o.case_path) : o.out_dir;
+  // A mesh edited (or gone) since the run started is named before the case
+  // is read, which would otherwise fail on a missing file without saying
+  // that the run needs it, or read an edited one without noticing.
+  const bool meshes_checked = o.resume && check_mesh_record(RunPaths{dir});
   run.config = config::read_case(o.case_path, o.overrides);
   const config::CaseConfig& c = run.config;
   if (!c.blender && (o.resume || !o.settled_from.empty()))
     throw InputError("--resume and --from-settled apply to blender cases only");
   bool extended = false;
   if (o.resume) run.config = case_to_resume(o, c, dir, extended);
+  const bool record_meshes = o.resume && !meshes_checked && !case_mesh_files(c).empty();
+  if (record_meshes)
+    std::cerr << "warning: " << RunPaths{dir}.mesh_record() << " is missing (a run started before tumble recorded "
+              << "its mesh files): whether a mesh was edited since the run started cannot be checked; their contents "
+              << "now are recorded for later resumes\n";
   if (c.blender) run.world = make_blender_world(c, run.log);
   else run.explicit_model = config::build_explicit_model(c);
   for (const std::string& w : c.warnings) std::cerr << "warning: " << w << "\n";
@@ -114,6 +123,7 @@ int run_case(const RunOptions& o, const std::string& backend) {
     std::remove(paths.done_marker().c_str());
   }
   if (!o.resume) write_run_case(paths, c);
+  else if (record_meshes && !extended) write_mesh_record(paths, c);
   if (o.resume && !file_exists(paths.checkpoint()) && !file_exists(paths.settled())) {
     // Stopped (killed, disk full) before its first checkpoint: nothing was
     // computed that could be continued, so the run starts again in place.

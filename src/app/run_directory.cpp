@@ -11,6 +11,7 @@
 #include <regex>
 
 #include "core/error.hpp"
+#include "geometry/mesh_vessel.hpp"
 #include "io/atomic_file.hpp"
 
 namespace tumble::app {
@@ -27,6 +28,69 @@ void write_run_case(const RunPaths& paths, const config::CaseConfig& c) {
   const fs::path origin = c.resource_dir.empty() ? fs::path(".") : fs::path(c.resource_dir);
   io::write_file_atomically(paths.case_origin(), fs::absolute(origin).lexically_normal().string() + "\n");
   io::write_file_atomically(paths.case_copy(), c.text);
+  write_mesh_record(paths, c);
+}
+
+std::vector<MeshFileRecord> case_mesh_files(const config::CaseConfig& c) {
+  std::vector<MeshFileRecord> files;
+  if (!c.blender) return files;
+  const auto record = [&](const std::string& key, const geometry::MeshVesselParams& m) {
+    files.push_back({key, fs::absolute(m.path).lexically_normal().string(), m.content_hash});
+  };
+  if (const auto* m = std::get_if<geometry::MeshVesselParams>(&c.blender->vessel)) record("[vessel] mesh", *m);
+  for (std::size_t i = 0; i < c.blender->bodies.size(); ++i)
+    record("[[body]] #" + std::to_string(i) + " mesh", c.blender->bodies[i].mesh);
+  return files;
+}
+
+namespace {
+
+const char* const kMeshRecordHeader = "# tumble mesh files 1: case key, FNV-1a 64 of the file's bytes, file (tab-separated)";
+
+}  // namespace
+
+void write_mesh_record(const RunPaths& paths, const config::CaseConfig& c) {
+  const std::vector<MeshFileRecord> files = case_mesh_files(c);
+  if (files.empty()) return;
+  std::string text = std::string(kMeshRecordHeader) + "\n";
+  for (const MeshFileRecord& f : files) text += f.key + "\t" + f.hash + "\t" + f.path + "\n";
+  io::write_file_atomically(paths.mesh_record(), text);
+}
+
+bool check_mesh_record(const RunPaths& paths) {
+  const std::string record = paths.mesh_record();
+  if (!file_exists(record)) return false;
+  std::ifstream in(record);
+  if (!in) throw InputError("--resume: " + record + " cannot be read");
+  const std::string how = "restore the file the run was started with (the run's grids and bed were made from it), "
+                          "or start a new run (another --out) with the mesh as it is now";
+  std::string line;
+  int number = 0;
+  while (std::getline(in, line)) {
+    ++number;
+    if (line.empty() || line[0] == '#') continue;
+    const std::size_t a = line.find('\t'), b = a == std::string::npos ? a : line.find('\t', a + 1);
+    if (b == std::string::npos || b + 1 >= line.size())
+      throw InputError("--resume: " + record + ":" + std::to_string(number) +
+                       ": not a line 'key<TAB>hash<TAB>file' (damaged?); the mesh files cannot be checked");
+    const std::string key = line.substr(0, a), hash = line.substr(a + 1, b - a - 1), file = line.substr(b + 1);
+    const std::string what = "the mesh file " + file + " (" + key + " of the run's case " + paths.case_copy() + ")";
+    std::error_code ec;
+    if (!fs::is_regular_file(file, ec))
+      throw InputError("--resume: " + what + " is missing; the run in " + paths.dir + " was started with it (" +
+                       record + " records its content). Put it back where it was, or start a new run");
+    std::string now;
+    try {
+      now = geometry::file_content_hash(file);
+    } catch (const InputError& e) {
+      throw InputError("--resume: " + what + ": " + e.what() + "; restore it, or start a new run");
+    }
+    if (now != hash)
+      throw InputError("--resume: " + what + " has changed since the run in " + paths.dir +
+                       " was started (its content hash, FNV-1a 64, is " + now + "; " + record + " recorded " + hash +
+                       "): " + how);
+  }
+  return true;
 }
 
 config::CaseConfig read_run_case(const RunPaths& paths, const std::vector<std::string>& overrides) {

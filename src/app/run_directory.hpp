@@ -17,6 +17,9 @@ struct RunPaths {
   // One line: the absolute directory of the case file the run was started
   // from, where the relative file names of case.toml (mesh files) resolve.
   std::string case_origin() const { return dir + "/case_origin.txt"; }
+  // The content hash of every mesh file the case reads (docs/output-files.md),
+  // written with case.toml for a case that reads any.
+  std::string mesh_record() const { return dir + "/meshes.txt"; }
   std::string mixing() const { return dir + "/mixing.csv"; }
   std::string drive() const { return dir + "/drive.csv"; }
   std::string rates() const { return dir + "/rates.csv"; }
@@ -54,8 +57,32 @@ class RunLock {
 void remove_stale_temporaries(const std::string& dir);
 
 // Writes case.toml (the run's case text) and case_origin.txt (its
-// resource_dir, made absolute) into the run directory.
+// resource_dir, made absolute) into the run directory, and meshes.txt
+// (write_mesh_record) when the case reads mesh files.
 void write_run_case(const RunPaths& paths, const config::CaseConfig& c);
+
+// One mesh file a case reads: the case key that names it ("[vessel] mesh",
+// "[[body]] #i mesh"), the file as the case resolves it (made absolute) and
+// the FNV-1a 64 hash of its bytes (geometry::file_content_hash, the grid
+// cache's hash), as read with the case.
+struct MeshFileRecord {
+  std::string key;
+  std::string path;
+  std::string hash;
+};
+std::vector<MeshFileRecord> case_mesh_files(const config::CaseConfig& c);
+
+// Writes meshes.txt: one line per mesh file of `c`, "key<TAB>hash<TAB>path",
+// after a comment line. Nothing for a case without mesh files.
+void write_mesh_record(const RunPaths& paths, const config::CaseConfig& c);
+
+// --resume: every mesh file the run's meshes.txt names must still hold the
+// bytes the run was started with. Throws InputError naming the file and its
+// key, and how to go on, when one is missing, unreadable or changed; a damaged
+// record is refused the same way. False (nothing checked) when the run
+// directory has no meshes.txt: a run of a case without meshes, or one
+// started before the record existed (2026-12-18).
+bool check_mesh_record(const RunPaths& paths);
 
 // The run's case.toml read back with `overrides`, its relative file names
 // resolved where the original case was (case_origin.txt; a run directory

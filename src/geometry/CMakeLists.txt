@@ -12,6 +12,8 @@ set(geometry_sources
   baffle.cpp
   vessel.cpp
   sdf_grid.cpp
+  material_volume.cpp
+  body_clearance.cpp
   canonical_text.cpp
   grid_cache.cpp
   zero_surface.cpp

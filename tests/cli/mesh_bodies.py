@@ -15,6 +15,15 @@ it; nothing of the tote comes within its reach). Cut to a short settle and
 - `tumble geometry CASE --out DIR` prints each body's material volume within
   10 % of 64 cm3 and writes body_0.stl and fixed_cube.stl: 12 triangles each,
   enclosing 64 cm3.
+- the run records both mesh files in meshes.txt (key, FNV-1a 64 of the
+  bytes as this script computes it, absolute path); `--resume` refuses an
+  edited cube.stl and a missing one (exit 2, naming the file, the key and how
+  to go on, the run directory untouched), resumes once the file is back, and
+  resumes a run directory without meshes.txt (from before the record) with a
+  warning, writing the record;
+- a fixed cube low in the hopper, where the turning tote's lid passes, is
+  refused before anything is written (exit 2, naming the [[body]], the angle
+  and the depth).
 The fill keeping out of the bodies is tests/blender/mesh_body_fill_test.cpp
 (it reads the bead positions directly).
 """
@@ -100,4 +109,58 @@ for name in ("body 0", "fixed cube"):
     if os.path.isfile(stl):
         n, v = stl_volume(stl)
         check(n == 12 and abs(v / CUBE - 1) < 1e-4, f"{name}: STL of {n} triangles enclosing {v * 1e6:.3f} cm3")
+
+
+def fnv1a64(path):
+    h = 14695981039346656037
+    with open(path, "rb") as f:
+        for byte in f.read():
+            h = ((h ^ byte) * 1099511628211) % (1 << 64)
+    return "%016x" % h
+
+
+# The mesh record, and --resume against an edited, a missing and a restored mesh.
+run_dir = ctx.path("run")
+cube = ctx.path("cube.stl")
+record = os.path.join(run_dir, "meshes.txt")
+check(os.path.isfile(record), "the run writes meshes.txt")
+rows = [line.split("\t") for line in open(record).read().splitlines() if line and not line.startswith("#")] \
+    if os.path.isfile(record) else []
+check([r[0] for r in rows] == ["[[body]] #0 mesh", "[[body]] #1 mesh"], f"meshes.txt names both bodies' keys ({rows})")
+check(all(len(r) == 3 and r[1] == fnv1a64(cube) and os.path.isabs(r[2]) and os.path.samefile(r[2], cube) for r in rows),
+      "meshes.txt: each line the FNV-1a 64 of cube.stl's bytes and its absolute path")
+resume = ["run", case, "--out", run_dir, "--resume", *ctx.blender_args(), *no_baffle, *SHORT]
+original = open(cube).read()
+log_size = os.path.getsize(os.path.join(run_dir, "run.log"))
+with open(cube, "w") as f:
+    f.write(original.replace("vertex -20 ", "vertex -21 "))  # one face moved out by 1 mm
+rc, out, err = ctx.run(resume)
+check(rc == 2 and "cube.stl" in err and "[[body]] #0 mesh" in err and "has changed since the run" in err
+      and "restore the file" in err and "start a new run" in err,
+      f"--resume with an edited mesh is refused, naming the file and its key (rc {rc})")
+check(os.path.getsize(os.path.join(run_dir, "run.log")) == log_size, "the refused resume leaves run.log untouched")
+os.rename(cube, cube + ".away")
+rc, out, err = ctx.run(resume)
+check(rc == 2 and "cube.stl" in err and "[[body]] #0 mesh" in err and "is missing" in err and "start a new run" in err,
+      f"--resume with the mesh gone is refused, naming it (rc {rc})")
+os.remove(cube + ".away")
+with open(cube, "w") as f:
+    f.write(original)
+rc, out, err = ctx.run(resume)
+check(rc == 0 and "meshes.txt" not in err, f"--resume with the mesh restored runs (rc {rc})")
+os.remove(record)
+rc, out, err = ctx.run(resume)
+check(rc == 0 and "warning:" in err and "meshes.txt is missing" in err,
+      f"--resume of a run directory without meshes.txt runs, with a warning (rc {rc})")
+check(os.path.isfile(record) and fnv1a64(cube) in open(record).read(), "... and records the meshes for later resumes")
+
+# A fixed body the turning walls pass through.
+low = ctx.path("low.toml")
+with open(low, "w") as f:
+    f.write(text.replace("translation = [0.0, 0.0, 0.0775]", "translation = [0.03, 0.0, -0.09]"))
+rc, out, err = ctx.run(["run", low, "--out", ctx.path("low-run"), *ctx.blender_args(), *no_baffle, *SHORT])
+check(rc == 2 and "low.toml:" in err and '[[body]] #1 mesh ("fixed cube", fixed in the lab frame' in err
+      and "deg about its axis" in err and "mm into the walls" in err,
+      f"a fixed body in the turning walls' way is refused, naming it (rc {rc})")
+check(not os.path.exists(ctx.path("low-run")), "... and no run directory is made")
 finish()

@@ -19,7 +19,10 @@ clean STL, and a CAD vessel read back from the tote's STL fills like the tote.
 - the tiny blender case without its baffle, and the same with [vessel]
   type = "mesh" reading the vessel.stl `tumble geometry` wrote for it
   (relative to the case file), fill the same number of beads from the same
-  fill_fraction and seed, and their grids' free volumes agree within 0.1 %.
+  fill_fraction and seed, and their grids' free volumes agree within 0.1 %;
+  the mesh run resumes (extended) and analyses from elsewhere, and --resume
+  refuses it once vessel.stl's bytes have changed (naming the file and
+  [vessel] mesh), and resumes again once it is restored.
 """
 import math
 import os
@@ -147,4 +150,19 @@ elsewhere = ctx.path("elsewhere")
 os.makedirs(elsewhere, exist_ok=True)
 rc, out, err = ctx.run(["analyze", os.path.abspath(mesh_run)], cwd=elsewhere)
 check(rc == 0, f"mesh tote: tumble analyze from another directory exits 0 (rc {rc}: {err.strip()[-300:]})")
+
+# The vessel's mesh edited under the run (here its STL header, 80 bytes no
+# reader uses: the bytes differ, the surface not): --resume refuses it,
+# naming the file and [vessel] mesh, and goes on once it is restored.
+stl = ctx.path("tote-geometry", "vessel.stl")
+original = open(stl, "rb").read()
+with open(stl, "wb") as f:
+    f.write(b"edited".ljust(80, b" ") + original[80:])
+rc, out, err = ctx.run(["run", mesh_case, "--out", mesh_run, "--resume", *ctx.blender_args(), *longer])
+check(rc == 2 and "vessel.stl" in err and "[vessel] mesh" in err and "has changed since the run" in err,
+      f"mesh tote: --resume with the vessel's mesh edited is refused (rc {rc}: {err.strip()[-300:]})")
+with open(stl, "wb") as f:
+    f.write(original)
+rc, out, err = ctx.run(["run", mesh_case, "--out", mesh_run, "--resume", *ctx.blender_args(), *longer])
+check(rc == 0, f"mesh tote: --resume with the mesh restored exits 0 (rc {rc}: {err.strip()[-300:]})")
 finish()

@@ -7,7 +7,8 @@ set(geometry_test_sources
   test_surface_export.cpp
   test_mesh_import.cpp
   test_mesh_solid.cpp
-  test_mesh_walls.cpp)
+  test_mesh_walls.cpp
+  test_body_clearance.cpp)
 target_sources(tumble_tests PRIVATE ${geometry_test_sources})
 tumble_host_only(${geometry_test_sources})
 # The built-in vessels against their closed forms.
