@@ -12,6 +12,16 @@ endif()
 option(TUMBLE_ENABLE_TESTS "Build the test suite" ON)
 option(TUMBLE_ENABLE_BENCHMARKS "Build the benchmarks" ON)
 option(TUMBLE_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
+# The particle state's storage precision (src/core/precision.hpp): "double",
+# or "mixed" (positions and arithmetic in double, the rest of the state and
+# the contact histories in float).
+set(TUMBLE_PRECISION double CACHE STRING "Particle state precision: double or mixed")
+set_property(CACHE TUMBLE_PRECISION PROPERTY STRINGS double mixed)
+if(TUMBLE_PRECISION STREQUAL "mixed")
+  add_compile_definitions(TUMBLE_MIXED_PRECISION=1)
+elseif(NOT TUMBLE_PRECISION STREQUAL "double")
+  message(FATAL_ERROR "TUMBLE_PRECISION must be double or mixed, not '${TUMBLE_PRECISION}'")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TumbleDependencies)   # every find_package, with a clear error per miss

@@ -28,6 +28,7 @@
 #include "app/commands.hpp"
 #include "config/case_file.hpp"
 #include "core/error.hpp"
+#include "core/precision.hpp"
 #include "integration/device_info.hpp"
 #include "integration/engine.hpp"
 #include "io/atomic_file.hpp"
@@ -81,8 +82,11 @@ std::vector<Size> sizes_of(const BenchOptions& o) {
 // read and written once.
 double bytes_per_step(const Engine& e, bool gathered) {
   const double n = e.particle_count(), entries = e.neighbour_entries();
-  const double state = 8.0 * (4 + 4 + 4 + 4 + 3 + 1) + 4 + 8;  // records, torque, 1/I, species, id
-  return 2.0 * n * state + entries * (4.0 + 2.0 * 24.0 + (gathered ? 3.0 * 64.0 + 4.0 : 0.0));
+  // Positions in double, the rest of the records, torque and 1/I, the
+  // histories and the results in the state's precision (core/precision.hpp).
+  const double real = sizeof(StateReal);
+  const double state = 8.0 * 4 + real * (4 + 4 + 4 + 3 + 1) + 4 + 8;  // records, torque, 1/I, species, id
+  return 2.0 * n * state + entries * (4.0 + 2.0 * 3 * real + (gathered ? 3.0 * 8 * real + 4.0 : 0.0));
 }
 
 Row time_backend(const std::string& backend, const BlenderWorld& world, const SimulationCheckpoint& settled,
@@ -139,6 +143,7 @@ Row time_backend(const std::string& backend, const BlenderWorld& world, const Si
 }
 
 void print_table(const std::vector<Row>& rows) {
+  std::printf("precision: %s (core/precision.hpp)\n", precision_name);
   std::printf(
       "| backend | device | size | list | particles | steps | particle-steps/s | ns/particle-step | list build us/step | "
       "contacts us/step (pairs, walls alone) | integration us/step | host waits us/step | builds/step | "
@@ -157,6 +162,7 @@ void print_table(const std::vector<Row>& rows) {
 std::string rows_json(const std::vector<Row>& rows, const BenchOptions& o) {
   nlohmann::json out;
   out["case"] = o.case_path;
+  out["precision"] = precision_name;  // the build's (core/precision.hpp)
   out["settle_seconds"] = o.settle;
   out["floor"] = "bytes per step (state read and written once, list partners read, history read and written, "
                  "a deterministic half list's results written once and read twice) "

@@ -10,6 +10,7 @@
 #include "tumble/git_revision.hpp"
 #include "app/commands.hpp"
 #include "core/backend.hpp"
+#include "core/precision.hpp"
 
 namespace tumble::app {
 
@@ -44,7 +45,10 @@ int run_info(const CommonOptions& common) {
 #ifdef KOKKOS_ENABLE_OPENMP
   std::cout << "OpenMP backend threads: " << Kokkos::OpenMP::concurrency() << "\n";
 #endif
-  std::cout << "precision: double\n";
+  std::cout << "precision: " << precision_name
+            << (sizeof(StateReal) == sizeof(double) ? " (the whole particle state in double)\n"
+                                      : " (positions and contact arithmetic in double; velocities, spins, forces, "
+                                        "torques and contact histories stored in float)\n");
   std::ostringstream config;
   Kokkos::print_configuration(config, true);
   std::cout << "--- Kokkos configuration ---\n" << config.str();

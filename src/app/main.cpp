@@ -13,6 +13,7 @@
 #include "app/openmp_wait.hpp"
 #include "core/backend.hpp"
 #include "core/error.hpp"
+#include "core/precision.hpp"
 #include "io/provenance.hpp"
 #include "tumble/build_config.hpp"
 #include "tumble/git_revision.hpp"
@@ -24,7 +25,8 @@ int main(int argc, char** argv) {
   std::signal(SIGXFSZ, SIG_IGN);
   const std::string version = std::string("tumble ") + TUMBLE_VERSION + " (git " + TUMBLE_GIT_REVISION + "), Kokkos " +
                               std::to_string(KOKKOS_VERSION / 10000) + "." + std::to_string((KOKKOS_VERSION / 100) % 100) +
-                              "." + std::to_string(KOKKOS_VERSION % 100);
+                              "." + std::to_string(KOKKOS_VERSION % 100) + ", " + tumble::precision_name +
+                              " precision";
   tumble::io::set_provenance({version, tumble::io::shell_quoted(argc, argv)});
   CLI::App app{"tumble: DEM simulation of granular mixing in tumbling blenders"};
   app.set_version_flag("--version", version);

@@ -80,15 +80,17 @@ class NeighbourList {
  public:
   using Ints = Kokkos::View<int*, Space>;
   using Vectors = Kokkos::View<double* [3], Kokkos::LayoutRight, Space>;
+  // Contact histories in the state's precision (core/precision.hpp).
+  using History = Kokkos::View<StateReal* [3], Kokkos::LayoutRight, Space>;
   // What one half-list entry contributes (contacts/pair_forces_half.hpp):
   // the force on the row's particle (3), n x F_t (3; times a particle's own
   // radius it is that particle's torque, for both), mu_r |F_n| (times the
   // radius: the rolling resistance), and one unused slot (64-byte rows).
-  using Results = Kokkos::View<double* [8], Kokkos::LayoutRight, Space>;
+  using Results = Kokkos::View<StateReal* [8], Kokkos::LayoutRight, Space>;
 
   Ints offsets;     // n + 1
   Ints partners;    // entries (capacity may be larger)
-  Vectors history;  // tangential displacement per entry, seen from the row's particle
+  History history;  // tangential displacement per entry, seen from the row's particle
   Vectors x_at_build;
   Kokkos::View<int, Space> stale;  // 1 once a particle moved more than skin / 2 since the build
   // Half list, deterministic mode only: for particle j the entries e with
@@ -175,8 +177,8 @@ class NeighbourList {
   std::size_t bytes() const {
     return (offsets.extent(0) + counts_.extent(0) + old_.offsets.extent(0) + old_.row_of_id.extent(0) +
             partners.extent(0) + partner_offsets.extent(0) + partner_entries.extent(0)) * sizeof(int) +
-           (history.extent(0) + old_.history.extent(0) + x_at_build.extent(0)) * 3 * sizeof(double) +
-           results.extent(0) * 8 * sizeof(double) + old_.partner_id.extent(0) * sizeof(std::int64_t) + sizeof(int);
+           (history.extent(0) + old_.history.extent(0)) * 3 * sizeof(StateReal) +
+           x_at_build.extent(0) * 3 * sizeof(double) + results.extent(0) * 8 * sizeof(StateReal) + old_.partner_id.extent(0) * sizeof(std::int64_t) + sizeof(int);
   }
 
   // The list as named host arrays (checkpoints): list_offsets, list_partners,
@@ -308,7 +310,7 @@ class NeighbourList {
     bool valid = false;
     Ints offsets;
     Kokkos::View<std::int64_t*, Space> partner_id;
-    Vectors history;
+    History history;
     Ints row_of_id;
   } old_;
 

@@ -78,7 +78,7 @@ template <class Space>
 struct PairEntries {
   Kokkos::View<int, Space> stale;  // nonzero: the list is stale, the kernels do nothing (integration/velocity_verlet)
   Kokkos::View<int*, Space> off, part;
-  typename NeighbourList<Space>::Vectors hist;
+  typename NeighbourList<Space>::History hist;
   Kokkos::View<laws::PairParams*, Space> params;
   int nm;
   int lanes;  // vector lanes per particle in the deterministic kernels (1: one thread per particle)

@@ -118,21 +118,21 @@ void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Spac
           const double rj = other.radius;
           const Vec3 f_t = r.force + r.normal * g.normal;
           const Vec3 tj = cross(rj * g.normal, f_t);
-          Kokkos::atomic_add(&p.load(j, 0), -r.force.x);
-          Kokkos::atomic_add(&p.load(j, 1), -r.force.y);
-          Kokkos::atomic_add(&p.load(j, 2), -r.force.z);
-          Kokkos::atomic_add(&p.torque(j, 0), tj.x);
-          Kokkos::atomic_add(&p.torque(j, 1), tj.y);
-          Kokkos::atomic_add(&p.torque(j, 2), tj.z);
-          Kokkos::atomic_add(&p.load(j, 3), laws::rolling_resistance(pp.mu_r, rj, r.normal));
+          Kokkos::atomic_add(&p.load(j, 0), StateReal(-r.force.x));
+          Kokkos::atomic_add(&p.load(j, 1), StateReal(-r.force.y));
+          Kokkos::atomic_add(&p.load(j, 2), StateReal(-r.force.z));
+          Kokkos::atomic_add(&p.torque(j, 0), StateReal(tj.x));
+          Kokkos::atomic_add(&p.torque(j, 1), StateReal(tj.y));
+          Kokkos::atomic_add(&p.torque(j, 2), StateReal(tj.z));
+          Kokkos::atomic_add(&p.load(j, 3), StateReal(laws::rolling_resistance(pp.mu_r, rj, r.normal)));
         }
-        Kokkos::atomic_add(&p.load(i, 0), f.x);
-        Kokkos::atomic_add(&p.load(i, 1), f.y);
-        Kokkos::atomic_add(&p.load(i, 2), f.z);
-        Kokkos::atomic_add(&p.torque(i, 0), t.x);
-        Kokkos::atomic_add(&p.torque(i, 1), t.y);
-        Kokkos::atomic_add(&p.torque(i, 2), t.z);
-        Kokkos::atomic_add(&p.load(i, 3), roll);
+        Kokkos::atomic_add(&p.load(i, 0), StateReal(f.x));
+        Kokkos::atomic_add(&p.load(i, 1), StateReal(f.y));
+        Kokkos::atomic_add(&p.load(i, 2), StateReal(f.z));
+        Kokkos::atomic_add(&p.torque(i, 0), StateReal(t.x));
+        Kokkos::atomic_add(&p.torque(i, 1), StateReal(t.y));
+        Kokkos::atomic_add(&p.torque(i, 2), StateReal(t.z));
+        Kokkos::atomic_add(&p.load(i, 3), StateReal(roll));
       });
 }
 

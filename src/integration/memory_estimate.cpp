@@ -9,6 +9,7 @@
 #include <cstdio>
 
 #include "core/error.hpp"
+#include "core/precision.hpp"
 
 namespace tumble {
 namespace {
@@ -27,22 +28,24 @@ std::string gib(double bytes) {
 DeviceMemoryEstimate estimate_device_memory(const Model& model) {
   const double n = static_cast<double>(model.particles.size());
   const double walls = static_cast<double>(model.walls.size());
-  // Four records of 4 doubles, torque, 1/I, species, id; the re-ordering's
+  // Four records of 4 numbers, torque, 1/I, species, id; the re-ordering's
   // permutation and the cell grid (cell of each particle, members, and at
   // most 8 n + 4096 cell starts).
-  const double state = 4 * 32.0 + 24.0 + 8.0 + 4.0 + 8.0 + 4.0 + 2 * 4.0 + 8 * 4.0;
+  // Positions in double, the rest in the state's precision (core/precision.hpp).
+  const double real = sizeof(StateReal);
+  const double state = 32.0 + 3 * 4 * real + 3 * real + real + 4.0 + 8.0 + 4.0 + 2 * 4.0 + 8 * 4.0;
   // Per stored entry: partner, history, the rebuild's kept history and
   // partner id; in the deterministic mode a half list's entry also 64 bytes
   // of results and its place in the transposed index. The half list stores
   // half the candidates; the atomic mode always uses it. The deterministic
   // mode's layout may depend on the backend ("auto"): the larger is taken.
   const bool atomic = model.accumulation == Accumulation::atomic;
-  const double entry = 4.0 + 24.0 + 24.0 + 8.0;
+  const double entry = 4.0 + 3 * real + 3 * real + 8.0;
   const double full_list = atomic ? 0.0 : candidates_per_particle * entry;
-  const double half_list = 0.5 * candidates_per_particle * (entry + (atomic ? 0.0 : 64.0 + 4.0));
+  const double half_list = 0.5 * candidates_per_particle * (entry + (atomic ? 0.0 : 8 * real + 4.0));
   // Offsets, counts, kept offsets, row of id, transposed offsets; build positions.
   const double rows = 5 * 4.0 + 24.0;
-  const double wall_history = walls * 24.0 + 8.0 + 4.0;  // per wall, the drive torque and the touched mask
+  const double wall_history = walls * 3 * real + 8.0 + 4.0;  // per wall, the drive torque and the touched mask
   DeviceMemoryEstimate e;
   e.particle_bytes = n * (state + spare * std::max(full_list, half_list) + rows + wall_history) +
                      4096 * 4.0;

@@ -170,9 +170,8 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
                                                     model.wall_materials, model, true);
 
   upload_walls(r_max);
-  wall_contacts_.history =
-      Kokkos::View<double* [3], Kokkos::LayoutRight, Space>("tumble::Walls::history",
-                                                            std::max<std::size_t>(1, std::size_t(n) * walls_.count));
+  wall_contacts_.history = typename WallContacts<Space>::History(
+      "tumble::Walls::history", std::max<std::size_t>(1, std::size_t(n) * walls_.count));
   wall_contacts_.touched = Kokkos::View<std::uint32_t*, Space>("tumble::Walls::touched", std::max(1, n));
   wall_contacts_.drive = Kokkos::View<double*, Space>("tumble::Walls::drive_torque", std::max(1, n));
   wall_contacts_.escape = Kokkos::View<long long, Space>("tumble::Walls::escape");

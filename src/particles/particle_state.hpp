@@ -16,6 +16,7 @@
 #include <string>
 #include <type_traits>
 
+#include "core/precision.hpp"
 #include "core/vec3.hpp"
 #include "particles/particle_spec.hpp"
 
@@ -39,7 +40,8 @@ struct ParticleField {
 };
 
 // The particle fields. `material` is stored in the spin record as an exact
-// small integer (a double holds every integer below 2^53 exactly), so that a
+// small integer (a float holds every integer below 2^24 exactly, a double
+// below 2^53; materials are few), so that a
 // partner's material comes with its spin in the same memory sector.
 inline constexpr ParticleField particle_fields[] = {
     {"x", ParticleArray::pos, 0, 3, FieldType::real},
@@ -58,16 +60,20 @@ inline constexpr ParticleField particle_fields[] = {
 
 template <class Space>
 struct ParticleState {
+  // Positions, velocities and spins accumulate step by step and stay double
+  // in every precision; what each step recomputes (forces, torques) and the
+  // constant 1/I are stored in the state's precision (core/precision.hpp).
   using Records = Kokkos::View<double* [4], Kokkos::LayoutRight, Space>;
-  using Vectors = Kokkos::View<double* [3], Kokkos::LayoutRight, Space>;
-  using Scalars = Kokkos::View<double*, Space>;
+  using Loads = Kokkos::View<StateReal* [4], Kokkos::LayoutRight, Space>;
+  using Vectors = Kokkos::View<StateReal* [3], Kokkos::LayoutRight, Space>;
+  using Scalars = Kokkos::View<StateReal*, Space>;
   using Ints = Kokkos::View<int*, Space>;
   using Ids = Kokkos::View<std::int64_t*, Space>;
 
   Records pos;          // x, y, z (lab frame, m), radius (m)
   Records vel;          // velocity (m/s), inverse mass (1/kg)
   Records spin;         // angular velocity (rad/s), material index (exact integer)
-  Records load;         // contact force + gravity (N), summed rolling-resistance magnitude (N m)
+  Loads load;           // contact force + gravity (N), summed rolling-resistance magnitude (N m)
   Vectors torque;       // from tangential contact forces (N m); rolling is applied by the integrator
   Scalars inv_inertia;  // 1 / I (1/(kg m^2))
   Ints species;         // colour for the mixing analysis
@@ -108,7 +114,7 @@ struct ParticleState {
     pos = Records("tumble::particles::pos", n);
     vel = Records("tumble::particles::vel", n);
     spin = Records("tumble::particles::spin", n);
-    load = Records("tumble::particles::load", n);
+    load = Loads("tumble::particles::load", n);
     torque = Vectors("tumble::particles::torque", n);
     inv_inertia = Scalars("tumble::particles::inv_inertia", n);
     species = Ints("tumble::particles::species", n);

@@ -39,7 +39,9 @@ namespace tumble {
 
 template <class Space>
 struct WallContacts {
-  Kokkos::View<double* [3], Kokkos::LayoutRight, Space> history;  // [i * walls + k]
+  // Tangential history per particle and wall, in the state's precision (core/precision.hpp).
+  using History = Kokkos::View<StateReal* [3], Kokkos::LayoutRight, Space>;
+  History history;  // [i * walls + k]
   // Bit k of touched(i) clear: history slot (i, k) holds zeros. A set bit
   // promises nothing, so `all_touched` is always safe (after a restore).
   Kokkos::View<std::uint32_t*, Space> touched;
@@ -129,7 +131,7 @@ struct WallContactSum {
   Kokkos::View<WallSpec*, Space> specs;
   Kokkos::View<int*, Space> band_slot;
   Kokkos::View<BandNode*, Space> band_nodes;
-  Kokkos::View<double* [3], Kokkos::LayoutRight, Space> hist;
+  typename WallContacts<Space>::History hist;
   Kokkos::View<std::uint32_t*, Space> touched;
   Kokkos::View<laws::PairParams*, Space> params;
   Kokkos::View<long long, Space> escape;
@@ -280,7 +282,7 @@ void compute_wall_forces(const ParticleState<Space>& p, const WallSet<Space>& wa
 template <class Space>
 void permute_wall_history(WallContacts<Space>& contacts, int walls, const Kokkos::View<int*, Space>& order) {
   if (walls == 0) return;
-  Kokkos::View<double* [3], Kokkos::LayoutRight, Space> next("tumble::Walls::history", contacts.history.extent(0));
+  typename WallContacts<Space>::History next("tumble::Walls::history", contacts.history.extent(0));
   const auto old = contacts.history;
   Kokkos::parallel_for(
       "tumble::Walls::permute_history", Kokkos::RangePolicy<Space>(0, static_cast<int>(order.extent(0))),

@@ -20,6 +20,7 @@
 #include "support/scenarios.hpp"
 #include "support/tote_world.hpp"
 #include "tumble/backend_list.hpp"
+#include "support/precision.hpp"
 
 using namespace tumble;
 
@@ -100,7 +101,7 @@ TEMPLATE_LIST_TEST_CASE("a bead in a blade/shaft junction and between two blades
   REQUIRE(touched == 1);
   const Vec3 f_flat = force_on<TestType>(five, flat);
   check_close(f_flat, want_flat, "flat blade face");
-  CHECK(std::fabs(f_flat.y - hertz(1e-4)) <= 1e-9 * hertz(1e-4));
+  CHECK(std::fabs(f_flat.y - hertz(1e-4)) <= test::state_tolerance(1e-9) * hertz(1e-4));
 
   // Before: the default baffle as one signed-distance grid (2 mm) in the wedge.
   static const std::vector<WallInput> grid = {test::tote_world(1, 2 * r, true, 10.0, 0.002).model.walls[1]};

@@ -20,6 +20,7 @@
 #include "integration/simulation.hpp"
 #include "support/scenarios.hpp"
 #include "tumble/backend_list.hpp"
+#include "support/precision.hpp"
 
 using namespace tumble;
 
@@ -100,8 +101,9 @@ std::vector<ContactRecord> check_log(const Simulation<Space>& sim) {
   CHECK(pairs == touching);
   for (int id = 0; id < h.n; ++id) {
     const int i = index[id];
-    CHECK(norm(force[id] - at(h.force, i)) < 1e-10 * scale);
-    CHECK(norm(torque[id] - at(h.torque, i)) < 1e-10 * scale * r);
+    // The log is in double, the state's force in the state's precision.
+    CHECK(norm(force[id] - at(h.force, i)) < test::state_tolerance(1e-10) * scale);
+    CHECK(norm(torque[id] - at(h.torque, i)) < test::state_tolerance(1e-10) * scale * r);
   }
   return log;
 }
@@ -137,9 +139,11 @@ TEMPLATE_LIST_TEST_CASE("the contact log adds up to each particle's force and to
       CHECK(x.a == y.a);
       CHECK(x.b == y.b);
       CHECK(x.wall == y.wall);
-      CHECK(y.overlap == Approx(x.overlap).epsilon(1e-9));
-      CHECK(y.normal_force == Approx(x.normal_force).epsilon(1e-9));
-      CHECK(norm(vec(y.tangential) - vec(x.tangential)) <= 1e-9 * x.normal_force + 1e-15);
+      // Mixed precision: the layouts round different partial sums to float.
+      const double tol = test::state_tolerance(1e-9, 64.0);
+      CHECK(y.overlap == Approx(x.overlap).epsilon(tol));
+      CHECK(y.normal_force == Approx(x.normal_force).epsilon(tol));
+      CHECK(norm(vec(y.tangential) - vec(x.tangential)) <= tol * x.normal_force + 1e-15);
     }
   }
 }

@@ -24,6 +24,7 @@
 #include "support/scenarios.hpp"
 #include "support/tote_world.hpp"
 #include "tumble/backend_list.hpp"
+#include "support/precision.hpp"
 
 using namespace tumble;
 
@@ -64,7 +65,7 @@ Vec3 force_on(const std::vector<WallInput>& walls, Vec3 x) {
 void check_close(Vec3 got, Vec3 want, const char* what) {
   INFO(what << ": got (" << got.x << ", " << got.y << ", " << got.z << "), want (" << want.x << ", " << want.y
             << ", " << want.z << ")");
-  CHECK(norm(got - want) <= 1e-10 * norm(want));
+  CHECK(norm(got - want) <= test::state_tolerance(1e-10) * norm(want));
 }
 
 const std::vector<WallInput>& grid_walls() {

@@ -12,6 +12,7 @@
 #include "integration/simulation.hpp"
 #include "support/scenarios.hpp"
 #include "tumble/backend_list.hpp"
+#include "support/precision.hpp"
 
 using namespace tumble;
 
@@ -123,12 +124,18 @@ TEMPLATE_LIST_TEST_CASE("a checkpoint resumes in the other list layout with the 
     reference.run_steps(30);
     resumed.run_steps(30);
     const HostParticles a = reference.download(), b = resumed.download();
+    // In a mixed-precision build each half-list entry's share is rounded to
+    // float before the gather adds them, so the layouts' totals differ by
+    // roundings of the contact forces, not of the (much smaller) totals.
+    double scale = 0.0;
+    for (double f : a.force) scale = std::max(scale, std::fabs(f));
+    const double margin = std::max(1e-12, test::state_tolerance(0.0, 16.0) * scale);
     for (int i = 0; i < a.n; ++i) {
       int j = 0;
       while (b.id[j] != a.id[i]) ++j;
       for (int k = 0; k < 3; ++k) {
         INFO("id " << a.id[i] << " component " << k);
-        CHECK(b.force[3 * j + k] == Approx(a.force[3 * i + k]).margin(1e-12));
+        CHECK(b.force[3 * j + k] == Approx(a.force[3 * i + k]).margin(margin));
         CHECK(b.x[3 * j + k] == Approx(a.x[3 * i + k]).margin(1e-15));
       }
     }

@@ -25,6 +25,7 @@
 #include "integration/simulation.hpp"
 #include "support/scenarios.hpp"
 #include "tumble/backend_list.hpp"
+#include "support/precision.hpp"
 
 using namespace tumble;
 
@@ -150,8 +151,9 @@ TEMPLATE_LIST_TEST_CASE("no slip: a sliding impact's tangential impulse is exact
   const double mu = 0.3, r = 0.1;
   const Slide s = sliding_impact<TestType>(laws::ContactLaw::hertz_mindlin_no_slip, mu);
   CAPTURE(s.dv_t, s.dv_n, s.dw);
-  CHECK(s.dv_t == Approx(-mu * s.dv_n).epsilon(1e-9));
-  CHECK(s.dw == Approx(2.5 * mu * s.dv_n / r).epsilon(1e-9));
+  // The impulses are sums of forces stored in the state's precision.
+  CHECK(s.dv_t == Approx(-mu * s.dv_n).epsilon(test::state_tolerance(1e-9)));
+  CHECK(s.dw == Approx(2.5 * mu * s.dv_n / r).epsilon(test::state_tolerance(1e-9)));
   // Measured 2026-12-17: the study's law gives 0.759 of the Coulomb impulse.
   const Slide study = sliding_impact<TestType>(laws::ContactLaw::zhou2002, mu);
   CAPTURE(study.dv_t / (-mu * study.dv_n));

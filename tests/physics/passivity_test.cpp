@@ -22,6 +22,7 @@
 #include "integration/simulation.hpp"
 #include "support/scenarios.hpp"
 #include "tumble/backend_list.hpp"
+#include "support/precision.hpp"
 
 using namespace tumble;
 
@@ -104,7 +105,7 @@ TEMPLATE_LIST_TEST_CASE("the tangential force never exceeds mu_s times the norma
     if (f_n > 0.0 || f_t > 0.0) ++touching;
     INFO("step " << sim.step_count() << ": F_n " << f_n << " N, |F_t| " << f_t << " N");
     REQUIRE(f_n >= 0.0);
-    REQUIRE(f_t <= mu * f_n * (1 + 1e-12));
+    REQUIRE(f_t <= mu * f_n * (1 + test::state_tolerance(1e-12)));  // both read back from the stored force
   }
   CHECK(touching > 100);
 }

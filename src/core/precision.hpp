@@ -1,0 +1,25 @@
+// core/precision: the storage type of the particle state other than
+// positions, chosen at build time (CMake option TUMBLE_PRECISION). "double"
+// stores everything in double. "mixed" stores velocities, spins, inverse
+// mass and inertia, forces, torques, the contact histories and the half
+// list's per-entry results in float, and keeps in double what sets the
+// contact geometry or accumulates without bound: positions (and radii, in
+// the same record), the positions at the list build, time, and all contact
+// arithmetic, which loads the floats and computes in double. Why: the GPU
+// step is bound by the bytes it moves (benchmarks/RESULTS.md); a 4 mm bead's
+// overlap is 1e-6 of the tote's size, below float's resolution of a position
+// there (about 2e-8 m), so positions cannot be float. docs/physics.md lists
+// what changes.
+#pragma once
+
+namespace tumble {
+
+#if defined(TUMBLE_MIXED_PRECISION) && TUMBLE_MIXED_PRECISION
+using StateReal = float;
+inline constexpr const char* precision_name = "mixed";
+#else
+using StateReal = double;
+inline constexpr const char* precision_name = "double";
+#endif
+
+}  // namespace tumble
