@@ -32,11 +32,17 @@ TEMPLATE_LIST_TEST_CASE("in the rotating blender every bead stays a radius insid
   // outlet corner moves at 1.5 m/s and the Froude number omega^2 r / g is
   // about 1, so impacts near that bound happen: measured 2026-12-15
   // (OpenMP, Serial; deterministic, so both alike) deepest 1.10 mm into
-  // the vessel, 0.83 mm into the baffle. A transform or grid error of a
-  // grid cell (2.5 mm) would be caught, one of a few tenths of a mm not.
+  // the vessel, 0.83 mm into the baffle. And beyond it: a bead dropping
+  // 5 cm onto the outlet corner meets it at 1.5 + 1 m/s. The same bed
+  // settled 0 to 5 steps longer (mixed-precision build, 2026-12-17, five
+  // realizations of one chaotic flow) went 1.13 to 1.32 mm into the vessel
+  // (impacts up to 2.2 m/s), so the bound takes 2.5 m/s: 1.53 mm. A
+  // transform or grid error of a grid cell (2.5 mm) would be caught, one of
+  // a few tenths of a mm not.
   const double m = 2500.0 * 4.0 / 3.0 * M_PI * radius * radius * radius;
   const double y_star = 0.5 * 2.16e6 / (1.0 - 0.3 * 0.3);
-  const double tol = std::pow(15.0 * m * 2.0 * 2.0 / (16.0 * y_star * std::sqrt(radius)), 0.4);
+  const double v_max = 2.5;
+  const double tol = std::pow(15.0 * m * v_max * v_max / (16.0 * y_star * std::sqrt(radius)), 0.4);
   {
     const bool baffle = true;  // the baffle run checks the vessel and the baffle
     const test::ToteWorld world = test::tote_world(300, diameter, baffle, 60.0, 0.0025);
