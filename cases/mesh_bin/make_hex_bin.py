@@ -9,6 +9,10 @@ with its own three corners (a triangle soup; tumble merges the corners).
 """
 import math
 import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from ascii_stl import write_ascii_stl  # noqa: E402  (cases/ascii_stl.py)
 
 R_BIN, H_BIN = 120.0, 160.0    # bin: circumradius and height, mm
 R_OUT, H_HOP = 40.0, 120.0     # outlet circumradius, hopper height, mm
@@ -16,14 +20,6 @@ R_OUT, H_HOP = 40.0, 120.0     # outlet circumradius, hopper height, mm
 
 def ring(r, z):
     return [(r * math.cos(math.pi / 3 * k), r * math.sin(math.pi / 3 * k), z) for k in range(6)]
-
-
-def sub(a, b):
-    return tuple(x - y for x, y in zip(a, b))
-
-
-def cross(a, b):
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
 def main():
@@ -37,16 +33,7 @@ def main():
         tris.append((lid[0], lid[k], lid[k + 1]))             # lid, seen from above: counter-clockwise
         tris.append((outlet[0], outlet[k + 1], outlet[k]))    # outlet, seen from below
     path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "hex_bin.stl")
-    with open(path, "w") as f:
-        f.write("solid hex_bin\n")
-        for a, b, c in tris:
-            nx, ny, nz = cross(sub(b, a), sub(c, a))
-            norm = math.sqrt(nx * nx + ny * ny + nz * nz)
-            f.write(f"  facet normal {nx / norm:.6e} {ny / norm:.6e} {nz / norm:.6e}\n    outer loop\n")
-            for v in (a, b, c):
-                f.write(f"      vertex {v[0]:.6f} {v[1]:.6f} {v[2]:.6f}\n")
-            f.write("    endloop\n  endfacet\n")
-        f.write("endsolid hex_bin\n")
+    write_ascii_stl(path, "hex_bin", tris)
     # Closed form: hexagon area 3 sqrt(3)/2 r^2; prism plus frustum.
     area = lambda r: 1.5 * math.sqrt(3) * r * r
     a1, a2 = area(R_BIN), area(R_OUT)

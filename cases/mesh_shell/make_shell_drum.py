@@ -11,18 +11,14 @@ outer surface facing out of the material and the inner one into the cavity.
 """
 import math
 import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+from ascii_stl import write_ascii_stl  # noqa: E402  (cases/ascii_stl.py)
 
 SIDES = 48
 R_OUT, L_OUT = 110.0, 170.0   # outer prism: circumradius and length, mm
 R_IN, L_IN = 100.0, 150.0     # inner prism (the cavity), mm
-
-
-def sub(a, b):
-    return tuple(x - y for x, y in zip(a, b))
-
-
-def cross(a, b):
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
 
 
 def prism(r, length):
@@ -42,16 +38,7 @@ def prism(r, length):
 def main():
     tris = prism(R_OUT, L_OUT) + [(a, c, b) for a, b, c in prism(R_IN, L_IN)]  # the inner one faces the cavity
     path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "shell_drum.stl")
-    with open(path, "w") as f:
-        f.write("solid shell_drum\n")
-        for a, b, c in tris:
-            nx, ny, nz = cross(sub(b, a), sub(c, a))
-            norm = math.sqrt(nx * nx + ny * ny + nz * nz)
-            f.write(f"  facet normal {nx / norm:.6e} {ny / norm:.6e} {nz / norm:.6e}\n    outer loop\n")
-            for v in (a, b, c):
-                f.write(f"      vertex {v[0]:.6f} {v[1]:.6f} {v[2]:.6f}\n")
-            f.write("    endloop\n  endfacet\n")
-        f.write("endsolid shell_drum\n")
+    write_ascii_stl(path, "shell_drum", tris)
     # Closed forms: a regular n-gon of circumradius r has area n/2 r^2 sin(2 pi/n).
     area = lambda r: SIDES / 2 * r * r * math.sin(2 * math.pi / SIDES)
     cavity = area(R_IN) * L_IN * 1e-6
