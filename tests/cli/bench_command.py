@@ -49,6 +49,8 @@ for line in rows:
 with open(out_json) as f:
     data = json.load(f)
 jrows = data.get("rows", [])
+T.check(data.get("precision") in ("double", "mixed"), f"the build's precision named: {data.get('precision')!r}")
+T.check(re.search(r"^precision: (double|mixed)", out, re.M) is not None, "the table names the precision")
 T.check(len(jrows) == 2 * len(backends), f"{len(jrows)} JSON rows")
 for r in jrows:
     where = f"{r.get('backend')} {r.get('particles')}"
