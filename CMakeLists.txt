@@ -13,8 +13,8 @@ option(TUMBLE_ENABLE_TESTS "Build the test suite" ON)
 option(TUMBLE_ENABLE_BENCHMARKS "Build the benchmarks" ON)
 option(TUMBLE_SANITIZE "Build with address and undefined-behaviour sanitizers" OFF)
 # The particle state's storage precision (src/core/precision.hpp): "double",
-# or "mixed" (positions and arithmetic in double, the rest of the state and
-# the contact histories in float).
+# or "mixed" (positions, velocities, spins and arithmetic in double; forces,
+# torques, 1/I and the contact histories in float).
 set(TUMBLE_PRECISION double CACHE STRING "Particle state precision: double or mixed")
 set_property(CACHE TUMBLE_PRECISION PROPERTY STRINGS double mixed)
 if(TUMBLE_PRECISION STREQUAL "mixed")

@@ -82,10 +82,11 @@ std::vector<Size> sizes_of(const BenchOptions& o) {
 // read and written once.
 double bytes_per_step(const Engine& e, bool gathered) {
   const double n = e.particle_count(), entries = e.neighbour_entries();
-  // Positions in double, the rest of the records, torque and 1/I, the
-  // histories and the results in the state's precision (core/precision.hpp).
+  // Position, velocity and spin records in double; the load record, torque,
+  // 1/I, the histories and the results in the state's precision
+  // (core/precision.hpp).
   const double real = sizeof(StateReal);
-  const double state = 8.0 * 4 + real * (4 + 4 + 4 + 3 + 1) + 4 + 8;  // records, torque, 1/I, species, id
+  const double state = 8.0 * (4 + 4 + 4) + real * (4 + 3 + 1) + 4 + 8;  // records, torque, 1/I, species, id
   return 2.0 * n * state + entries * (4.0 + 2.0 * 3 * real + (gathered ? 3.0 * 8 * real + 4.0 : 0.0));
 }
 

@@ -47,8 +47,8 @@ int run_info(const CommonOptions& common) {
 #endif
   std::cout << "precision: " << precision_name
             << (sizeof(StateReal) == sizeof(double) ? " (the whole particle state in double)\n"
-                                      : " (positions and contact arithmetic in double; velocities, spins, forces, "
-                                        "torques and contact histories stored in float)\n");
+                                      : " (positions, velocities, spins and contact arithmetic in double; forces, "
+                                        "torques, 1/I and contact histories stored in float)\n");
   std::ostringstream config;
   Kokkos::print_configuration(config, true);
   std::cout << "--- Kokkos configuration ---\n" << config.str();

@@ -1,10 +1,12 @@
-// core/precision: the storage type of the particle state other than
-// positions, chosen at build time (CMake option TUMBLE_PRECISION). "double"
-// stores everything in double. "mixed" stores velocities, spins, inverse
-// mass and inertia, forces, torques, the contact histories and the half
-// list's per-entry results in float, and keeps in double what sets the
-// contact geometry or accumulates without bound: positions (and radii, in
-// the same record), the positions at the list build, time, and all contact
+// core/precision: the storage type StateReal of what each step recomputes
+// (forces, torques, contact histories), chosen at build time (CMake option
+// TUMBLE_PRECISION). "double"
+// stores everything in double. "mixed" stores forces (with the rolling
+// magnitude), torques, 1/I, the contact histories and the half list's
+// per-entry results in float, and keeps in double what sets the contact
+// geometry or accumulates step by step: positions (and radii, in the same
+// record), velocities and spins (with the inverse mass and the material in
+// their records), the positions at the list build, time, and all contact
 // arithmetic, which loads the floats and computes in double. Why: the GPU
 // step is bound by the bytes it moves (benchmarks/RESULTS.md); a 4 mm bead's
 // overlap is 1e-6 of the tote's size, below float's resolution of a position

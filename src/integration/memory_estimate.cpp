@@ -31,9 +31,10 @@ DeviceMemoryEstimate estimate_device_memory(const Model& model) {
   // Four records of 4 numbers, torque, 1/I, species, id; the re-ordering's
   // permutation and the cell grid (cell of each particle, members, and at
   // most 8 n + 4096 cell starts).
-  // Positions in double, the rest in the state's precision (core/precision.hpp).
+  // Position, velocity and spin records in double, the load record, torque
+  // and 1/I in the state's precision (core/precision.hpp).
   const double real = sizeof(StateReal);
-  const double state = 32.0 + 3 * 4 * real + 3 * real + real + 4.0 + 8.0 + 4.0 + 2 * 4.0 + 8 * 4.0;
+  const double state = 3 * 32.0 + 4 * real + 3 * real + real + 4.0 + 8.0 + 4.0 + 2 * 4.0 + 8 * 4.0;
   // Per stored entry: partner, history, the rebuild's kept history and
   // partner id; in the deterministic mode a half list's entry also 64 bytes
   // of results and its place in the transposed index. The half list stores
