@@ -8,10 +8,6 @@
 namespace tumble::geometry {
 namespace {
 
-// free_volume's two ingredients (sdf_grid.cpp), here for the same sum.
-double trapezoid(int i, int n) { return (i == 0 || i == n - 1) ? 0.5 : 1.0; }
-double smoothed_step(double x) { return x > 6.0 ? 1.0 : (x < -6.0 ? 0.0 : 0.5 * (1.0 + std::erf(x))); }
-
 // Node indices of `vessel` along axis a that lie in the node box of `g`.
 void node_range(const GridShape& vessel, const GridShape& g, int a, int& first, int& last) {
   const double h = vessel.spacing;
@@ -49,11 +45,11 @@ double volume_taken(const SdfGrid& vessel, const std::vector<const SdfGrid*>& so
           const GridSample m = sample_grid(g->shape, g->phi.data(), static_cast<const double*>(nullptr), p);
           if (m.inside) phi = std::min(phi, m.phi);
         }
-        if (phi < phi_v) row += trapezoid(i, s.n[0]) * (smoothed_step(phi_v * inv_h) - smoothed_step(phi * inv_h));
+        if (phi < phi_v) row += trapezoid_weight(i, s.n[0]) * (smoothed_step(phi_v * inv_h) - smoothed_step(phi * inv_h));
       }
-      plane += trapezoid(j, s.n[1]) * row;
+      plane += trapezoid_weight(j, s.n[1]) * row;
     }
-    total += trapezoid(k, s.n[2]) * plane;
+    total += trapezoid_weight(k, s.n[2]) * plane;
   }
   return total * h * h * h;
 }

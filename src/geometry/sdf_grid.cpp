@@ -16,9 +16,6 @@ std::string num(double v) {
   return buf;
 }
 
-// Trapezoid weight of node i of n along one axis (in cells).
-double trapezoid(int i, int n) { return (i == 0 || i == n - 1) ? 0.5 : 1.0; }
-
 // sum over nodes of w * H(sign * min(phi, planes) / h) * h^3.
 double smoothed_heaviside_volume(const SdfGrid& g, double sign, const std::vector<FacePlane>& bounds = {}) {
   const GridShape& s = g.shape;
@@ -36,14 +33,11 @@ double smoothed_heaviside_volume(const SdfGrid& g, double sign, const std::vecto
           const Eigen::Vector3d p(s.origin[0] + h * i, s.origin[1] + h * j, s.origin[2] + h * k);
           for (const FacePlane& f : bounds) phi = std::min(phi, (p - f.point).dot(f.normal));
         }
-        const double x = sign * phi * inv_eps;
-        // erfc(6) ~ 2e-17: beyond 6 h the step is 0 or 1 to double precision.
-        const double hv = x > 6.0 ? 1.0 : (x < -6.0 ? 0.0 : 0.5 * (1.0 + std::erf(x)));
-        row += trapezoid(i, s.n[0]) * hv;
+        row += trapezoid_weight(i, s.n[0]) * smoothed_step(sign * phi * inv_eps);
       }
-      plane += trapezoid(j, s.n[1]) * row;
+      plane += trapezoid_weight(j, s.n[1]) * row;
     }
-    total += trapezoid(k, s.n[2]) * plane;
+    total += trapezoid_weight(k, s.n[2]) * plane;
   }
   return total * h * h * h;
 }
@@ -113,6 +107,10 @@ GridSample sample(const SdfGrid& g, const Eigen::Vector3d& p) {
   return sample_grid(g.shape, g.phi.data(), g.grad.empty() ? nullptr : g.grad.data(),
                      Vec3{p.x(), p.y(), p.z()});
 }
+
+double trapezoid_weight(int i, int n) { return (i == 0 || i == n - 1) ? 0.5 : 1.0; }
+// erfc(6) ~ 2e-17: beyond 6 h the step is 0 or 1 to double precision.
+double smoothed_step(double x) { return x > 6.0 ? 1.0 : (x < -6.0 ? 0.0 : 0.5 * (1.0 + std::erf(x))); }
 
 double free_volume(const SdfGrid& g) { return smoothed_heaviside_volume(g, 1.0); }
 double solid_volume(const SdfGrid& g) { return smoothed_heaviside_volume(g, -1.0); }

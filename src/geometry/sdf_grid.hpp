@@ -45,6 +45,11 @@ GridSample sample(const SdfGrid& g, const Eigen::Vector3d& p);
 // cut it straight, at least ~4 h inside the node box.
 double free_volume(const SdfGrid& g);
 double solid_volume(const SdfGrid& g);
+// The two ingredients of those sums (also geometry/material_volume): the
+// trapezoid weight of node i of n along one axis, and the smoothed
+// Heaviside step H(x) = (1 + erf(x)) / 2 of x = phi / h.
+double trapezoid_weight(int i, int n);
+double smoothed_step(double x);
 
 // free_volume of the part of the free set on the free side of every plane
 // in `bounds` (the drum's fixed end plates, walls of their own that the
