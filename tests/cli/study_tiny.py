@@ -15,7 +15,14 @@
    the rate and curve plots as PNG files (when gnuplot exists).
 3. The same command again runs nothing (every point finished: the sweeps
    skip them) and writes the same runs.csv.
-4. A definition with an unknown key is refused with exit 2 naming the key.
+4. `--restore KEPT` into a new study folder, KEPT holding only each run's
+   small results (case.toml, rates.csv, summary.json, mixing.csv,
+   drive.csv) in the <group>/<point> layout: exit 0, every point restored
+   and none run (the sweeps skip all 12 as finished with the same case),
+   the same runs.csv as the study that ran them; a partial folder already
+   in the way is set aside, not deleted; a kept run without rates.csv is
+   refused with exit 2 naming the file.
+5. A definition with an unknown key is refused with exit 2 naming the key.
 """
 import csv
 import json
@@ -118,7 +125,34 @@ T.check(p.returncode == 0, f"second run-study: exit code {p.returncode}")
 T.check(p.stderr.count("finished earlier, skipped") == 12, "second run-study: every point skipped")
 T.check(T.sha256(os.path.join(report, "runs.csv")) == before, "second run-study: the same runs.csv")
 
-# 4. a bad definition
+# 4. --restore from kept small results
+import shutil
+kept = ctx.path("kept")
+for r in runs:
+    os.makedirs(os.path.join(kept, r["run_dir"]))
+    for f in ("case.toml", "rates.csv", "summary.json", "mixing.csv", "drive.csv"):
+        shutil.copyfile(os.path.join(out, r["run_dir"], f), os.path.join(kept, r["run_dir"], f))
+out2 = ctx.path("study-restored")
+partial = os.path.join(out2, runs[0]["run_dir"])
+os.makedirs(partial)
+with open(os.path.join(partial, "user-note.txt"), "w") as f:
+    f.write("a user's file\n")
+base2 = [a if a != out else out2 for a in base]
+p = run(base2 + ["--restore", kept])
+T.check(p.returncode == 0, f"run-study --restore: exit code {p.returncode}")
+T.check("12 finished point(s) restored" in p.stdout, "--restore: all 12 points restored")
+T.check(p.stderr.count("finished earlier, skipped (same case)") == 12, "--restore: the sweeps skip every point, same case")
+T.check(not any(os.path.isfile(os.path.join(out2, r["run_dir"], "checkpoint.h5")) for r in runs), "--restore: nothing ran")
+T.check(T.sha256(os.path.join(out2, "report", "runs.csv")) == before, "--restore: the same runs.csv")
+aside = [d for d in os.listdir(os.path.dirname(partial)) if d.startswith(os.path.basename(partial) + ".incomplete-")]
+T.check(len(aside) == 1 and os.path.isfile(os.path.join(os.path.dirname(partial), aside[0], "user-note.txt")),
+        f"--restore: the partial folder in the way was set aside ({aside})")
+os.remove(os.path.join(kept, runs[1]["run_dir"], "rates.csv"))
+p = run([a if a != out else ctx.path("study-bad") for a in base] + ["--restore", kept])
+T.check(p.returncode == 2 and "rates.csv" in p.stderr and runs[1]["run_dir"] in p.stderr,
+        f"--restore: a kept run without rates.csv refused: {p.stderr.strip()[-200:]}")
+
+# 5. a bad definition
 bad = ctx.path("bad.toml")
 with open(bad, "w") as f:
     f.write('case = "x.toml"\nrevolutions = 1\nblade_lenghts = [0.1]\n')
