@@ -121,11 +121,17 @@ RunOptions combination_run(const SweepOptions& o, const std::vector<Axis>& axes,
   return run;
 }
 
-// The finished run of a point must have run what the point asks for now.
+// The finished run of a point must have run what the point asks for now:
+// the same case, and the same bytes of every mesh file it read.
 void check_finished_point(const RunPaths& paths, const std::string& name, const config::CaseConfig& now) {
   if (!file_exists(paths.case_copy()))
     throw InputError("tumble sweep: point " + name + " is marked finished but " + paths.case_copy() +
                      " is missing; move " + paths.dir + " away to run it again");
+  // A mesh file edited since the point ran would make its row in the
+  // summary describe another vessel or body than the case names now.
+  check_mesh_record(paths, "tumble sweep: point " + name,
+                    "nothing was run. Restore the file the point ran with, give a new --out for the sweep with the "
+                    "mesh as it is now, or move " + paths.dir + " away to run that point again");
   const std::string changed = config::case_differences(read_run_case(paths).text, now.text);
   if (!changed.empty())
     throw InputError("tumble sweep: point " + name + " finished earlier with a different case (" + changed +

@@ -57,13 +57,11 @@ void write_mesh_record(const RunPaths& paths, const config::CaseConfig& c) {
   io::write_file_atomically(paths.mesh_record(), text);
 }
 
-bool check_mesh_record(const RunPaths& paths) {
+bool check_mesh_record(const RunPaths& paths, const std::string& who, const std::string& how) {
   const std::string record = paths.mesh_record();
   if (!file_exists(record)) return false;
   std::ifstream in(record);
-  if (!in) throw InputError("--resume: " + record + " cannot be read");
-  const std::string how = "restore the file the run was started with (the run's grids and bed were made from it), "
-                          "or start a new run (another --out) with the mesh as it is now";
+  if (!in) throw InputError(who + ": " + record + " cannot be read");
   std::string line;
   int number = 0;
   while (std::getline(in, line)) {
@@ -71,22 +69,22 @@ bool check_mesh_record(const RunPaths& paths) {
     if (line.empty() || line[0] == '#') continue;
     const std::size_t a = line.find('\t'), b = a == std::string::npos ? a : line.find('\t', a + 1);
     if (b == std::string::npos || b + 1 >= line.size())
-      throw InputError("--resume: " + record + ":" + std::to_string(number) +
+      throw InputError(who + ": " + record + ":" + std::to_string(number) +
                        ": not a line 'key<TAB>hash<TAB>file' (damaged?); the mesh files cannot be checked");
     const std::string key = line.substr(0, a), hash = line.substr(a + 1, b - a - 1), file = line.substr(b + 1);
     const std::string what = "the mesh file " + file + " (" + key + " of the run's case " + paths.case_copy() + ")";
     std::error_code ec;
     if (!fs::is_regular_file(file, ec))
-      throw InputError("--resume: " + what + " is missing; the run in " + paths.dir + " was started with it (" +
-                       record + " records its content). Put it back where it was, or start a new run");
+      throw InputError(who + ": " + what + " is missing; the run in " + paths.dir + " was made with it (" + record +
+                       " records its content): " + how);
     std::string now;
     try {
       now = geometry::file_content_hash(file);
     } catch (const InputError& e) {
-      throw InputError("--resume: " + what + ": " + e.what() + "; restore it, or start a new run");
+      throw InputError(who + ": " + what + ": " + e.what() + ": " + how);
     }
     if (now != hash)
-      throw InputError("--resume: " + what + " has changed since the run in " + paths.dir +
+      throw InputError(who + ": " + what + " has changed since the run in " + paths.dir +
                        " was started (its content hash, FNV-1a 64, is " + now + "; " + record + " recorded " + hash +
                        "): " + how);
   }

@@ -76,13 +76,18 @@ std::vector<MeshFileRecord> case_mesh_files(const config::CaseConfig& c);
 // after a comment line. Nothing for a case without mesh files.
 void write_mesh_record(const RunPaths& paths, const config::CaseConfig& c);
 
-// --resume: every mesh file the run's meshes.txt names must still hold the
-// bytes the run was started with. Throws InputError naming the file and its
-// key, and how to go on, when one is missing, unreadable or changed; a damaged
-// record is refused the same way. False (nothing checked) when the run
-// directory has no meshes.txt: a run of a case without meshes, or one
-// started before the record existed (2026-12-18).
-bool check_mesh_record(const RunPaths& paths);
+// --resume, and a sweep's finished point: every mesh file the run's
+// meshes.txt names must still hold the bytes the run was started with.
+// Throws InputError starting with `who`, naming the file and its key, and
+// ending with `how` (how to go on), when one is missing, unreadable or
+// changed; a damaged record is refused the same way. False (nothing
+// checked) when the run directory has no meshes.txt: a run of a case
+// without meshes, or one started before the record existed (2026-12-18).
+inline const char* const kResumeMeshAdvice =
+    "restore the file the run was started with (the run's grids and bed were made from it), "
+    "or start a new run (another --out) with the mesh as it is now";
+bool check_mesh_record(const RunPaths& paths, const std::string& who = "--resume",
+                       const std::string& how = kResumeMeshAdvice);
 
 // The run's case.toml read back with `overrides`, its relative file names
 // resolved where the original case was (case_origin.txt; a run directory

@@ -21,6 +21,9 @@ it; nothing of the tote comes within its reach). Cut to a short settle and
   to go on, the run directory untouched), resumes once the file is back, and
   resumes a run directory without meshes.txt (from before the record) with a
   warning, writing the record;
+- a `tumble sweep` whose finished point's cube.stl was edited since is
+  refused (exit 2, naming the point, the file and its key; nothing runs),
+  and skips the point once the file is restored;
 - a fixed cube low in the hopper, where the turning tote's lid passes, is
   refused before anything is written (exit 2, naming the [[body]], the angle
   and the depth).
@@ -153,6 +156,23 @@ rc, out, err = ctx.run(resume)
 check(rc == 0 and "warning:" in err and "meshes.txt is missing" in err,
       f"--resume of a run directory without meshes.txt runs, with a warning (rc {rc})")
 check(os.path.isfile(record) and fnv1a64(cube) in open(record).read(), "... and records the meshes for later resumes")
+
+# A sweep's finished point is checked against its mesh files too: an edited
+# cube.stl is refused (exit 2, naming the point, the file and its key;
+# nothing runs), the restored one skips the point.
+sweep = ["sweep", case, "--vary", "fill.seed=1", "--out", ctx.path("sweep"), *ctx.blender_args(), *no_baffle, *SHORT]
+rc, out, err = ctx.run(sweep, timeout=300)
+check(rc == 0, f"a sweep of the mesh case runs (rc {rc})")
+with open(cube, "w") as f:
+    f.write(original.replace("vertex -20 ", "vertex -21 "))
+rc, out, err = ctx.run(sweep)
+check(rc == 2 and "tumble sweep: point fill.seed_1" in err and "cube.stl" in err and "[[body]] #0 mesh" in err
+      and "has changed since the run" in err and "nothing was run" in err,
+      f"a sweep whose finished point's mesh was edited is refused, naming the point and the file (rc {rc}): {err.strip()[-300:]}")
+with open(cube, "w") as f:
+    f.write(original)
+rc, out, err = ctx.run(sweep)
+check(rc == 0 and "finished earlier, skipped" in err, f"... and with the mesh restored the point is skipped (rc {rc})")
 
 # A fixed body the turning walls pass through.
 low = ctx.path("low.toml")
