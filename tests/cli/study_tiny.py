@@ -23,6 +23,15 @@
    in the way is set aside, not deleted; a kept run without rates.csv is
    refused with exit 2 naming the file.
 5. A definition with an unknown key is refused with exit 2 naming the key.
+6. The dispersion fit (run-study's fit_dispersion, the report's dispersion.csv):
+   the step's variance F is 1 at tau = 0 and matches its one-mode limit
+   (8/pi^2) exp(-2 pi^2 tau) at large tau, and the series meets the early
+   limit 1 - 4 sqrt(2 tau / pi) (an unbounded step's spread) where the
+   function switches between them; from a curve made by the model with d = 0.005 per revolution and
+   M(0) = 0.02, sampled like a run, the fit recovers d within 1 % with a
+   residual below 1e-6; from an exponential curve it finds a worse fit
+   than the exponential's own; dispersion.csv has one row per run of the
+   tiny study.
 """
 import csv
 import json
@@ -159,5 +168,31 @@ with open(bad, "w") as f:
 p = run([sys.executable, script, "--definition", bad, "--list"])
 T.check(p.returncode == 2 and "blade_lenghts" in p.stderr and bad in p.stderr,
         f"unknown key refused naming it and the file: {p.stderr.strip()}")
+
+# 6. the dispersion fit
+import importlib.machinery
+import importlib.util
+loader = importlib.machinery.SourceFileLoader("run_study", script)
+spec = importlib.util.spec_from_loader("run_study", loader)
+rs = importlib.util.module_from_spec(spec)
+loader.exec_module(rs)
+T.check(rs.step_variance(0.0) == 1.0, f"F(0) = {rs.step_variance(0.0)}")
+for tau in (0.1, 0.3):
+    one = 8 / math.pi ** 2 * math.exp(-2 * math.pi ** 2 * tau)
+    T.check(math.isclose(rs.step_variance(tau), one, rel_tol=1e-6), f"F({tau}) = its one-mode limit")
+for tau in (1e-3, 2e-3, 4e-3):
+    early = 1 - 4 * math.sqrt(2 * tau / math.pi)
+    T.check(abs(rs.step_variance_series(tau) - early) < 1e-7,
+            f"F({tau}): the series {rs.step_variance_series(tau)} meets the early limit {early}")
+revs = [k / 8 for k in range(81)]
+model = [1 - 0.98 * rs.step_variance(0.005 * n) for n in revs]
+d, res = rs.fit_dispersion(revs, model)
+T.check(math.isclose(d, 0.005, rel_tol=0.01) and res < 1e-6, f"fit_dispersion recovers d = 0.005: {d}, rms {res}")
+expo = [1 - 0.8 * math.exp(-0.4 * n) for n in revs]
+d, res = rs.fit_dispersion(revs, expo)
+T.check(res > 0.01, f"an exponential curve with a jump at the start is no dispersion: rms {res}")
+disp = rows_of(os.path.join(report, "dispersion.csv"))
+T.check(len(disp) == len(runs) and all(r["index"] == ("axial" if r["loading"] == "axial" else "radial") for r in disp),
+        f"dispersion.csv: one row per run, the loading's index ({len(disp)} rows)")
 
 T.finish()
