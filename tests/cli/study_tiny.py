@@ -34,9 +34,12 @@
    tiny study.
 """
 import csv
+import importlib.machinery
+import importlib.util
 import json
 import math
 import os
+import shutil
 import subprocess
 import sys
 
@@ -135,7 +138,6 @@ T.check(p.stderr.count("finished earlier, skipped") == 12, "second run-study: ev
 T.check(T.sha256(os.path.join(report, "runs.csv")) == before, "second run-study: the same runs.csv")
 
 # 4. --restore from kept small results
-import shutil
 kept = ctx.path("kept")
 for r in runs:
     os.makedirs(os.path.join(kept, r["run_dir"]))
@@ -170,8 +172,6 @@ T.check(p.returncode == 2 and "blade_lenghts" in p.stderr and bad in p.stderr,
         f"unknown key refused naming it and the file: {p.stderr.strip()}")
 
 # 6. the dispersion fit
-import importlib.machinery
-import importlib.util
 loader = importlib.machinery.SourceFileLoader("run_study", script)
 spec = importlib.util.spec_from_loader("run_study", loader)
 rs = importlib.util.module_from_spec(spec)
@@ -180,17 +180,27 @@ T.check(rs.step_variance(0.0) == 1.0, f"F(0) = {rs.step_variance(0.0)}")
 for tau in (0.1, 0.3):
     one = 8 / math.pi ** 2 * math.exp(-2 * math.pi ** 2 * tau)
     T.check(math.isclose(rs.step_variance(tau), one, rel_tol=1e-6), f"F({tau}) = its one-mode limit")
+# Where the function switches (EARLY_TAU = 1e-3) and above, the series and
+# the unbounded step's form differ only by the closed ends' image terms, of
+# order exp(-1 / (4 tau)) (< 1e-27 here); 1e-7 leaves room for rounding in
+# the 200-term sum and is still far below any Lacey index resolution.
 for tau in (1e-3, 2e-3, 4e-3):
     early = 1 - 4 * math.sqrt(2 * tau / math.pi)
     T.check(abs(rs.step_variance_series(tau) - early) < 1e-7,
             f"F({tau}): the series {rs.step_variance_series(tau)} meets the early limit {early}")
+# Sampled like a study run (every 1/8 revolution, 0 to 10). The model's own
+# curve is fitted exactly up to the golden sections' convergence (40
+# steps shrink the bracket in log d by 0.618^40 ~ 4e-9), hence 1 % and
+# 1e-6. An exponential curve (M(0) = 0.2, rising linearly at first) is not
+# one the model can make (from its M(0) it rises as sqrt(N) at first): its
+# best fit was 0.031 when this test was written; 0.01 is a third of that.
 revs = [k / 8 for k in range(81)]
 model = [1 - 0.98 * rs.step_variance(0.005 * n) for n in revs]
 d, res = rs.fit_dispersion(revs, model)
 T.check(math.isclose(d, 0.005, rel_tol=0.01) and res < 1e-6, f"fit_dispersion recovers d = 0.005: {d}, rms {res}")
 expo = [1 - 0.8 * math.exp(-0.4 * n) for n in revs]
 d, res = rs.fit_dispersion(revs, expo)
-T.check(res > 0.01, f"an exponential curve with a jump at the start is no dispersion: rms {res}")
+T.check(res > 0.01, f"an exponential curve is no dispersion: rms {res}")
 disp = rows_of(os.path.join(report, "dispersion.csv"))
 T.check(len(disp) == len(runs) and all(r["index"] == ("axial" if r["loading"] == "axial" else "radial") for r in disp),
         f"dispersion.csv: one row per run, the loading's index ({len(disp)} rows)")
