@@ -352,12 +352,32 @@ void write_summary(const SweepOptions& o, const std::vector<Axis>& axes, const s
   summary.write(root, axes);
 }
 
-int collect_sweep(const std::string& root) {
-  const SweepOptions o = read_definition(root);
+int collect_sweep(const SweepOptions& o, const std::string& root) {
   std::vector<Axis> axes;
   for (const auto& v : o.vary) axes.push_back(parse_vary(v));
   write_summary(o, axes, root, {});
   return 0;
+}
+
+// --collect DIR with the case and --vary: the summary of that sweep from
+// the points finished in DIR, for a folder whose points were run one by one
+// (scripts/run-study --jobs) and that has no sweep.json yet; it is written,
+// so that a later --collect DIR alone finds it. A sweep.json that defines
+// another sweep is refused rather than replaced.
+int collect_given_sweep(SweepOptions o, const std::string& root) {
+  o.out_dir = root;
+  if (file_exists(root + "/sweep.json")) {
+    const SweepOptions kept = read_definition(root);
+    const std::string given = std::filesystem::absolute(o.case_path).string();
+    if (kept.case_path != given || kept.vary != o.vary || kept.overrides != o.overrides)
+      throw InputError("tumble sweep --collect " + root + ": its sweep.json defines another sweep (case " +
+                       kept.case_path + ", " + std::to_string(kept.vary.size()) + " --vary, " +
+                       std::to_string(kept.overrides.size()) +
+                       " --set); collect it with --collect DIR alone, or give the same case, --vary and --set");
+  } else {
+    write_definition(o, root);
+  }
+  return collect_sweep(o, root);
 }
 
 // --slurm: the job-array script, one task per point not yet finished or
@@ -401,9 +421,16 @@ void check_slurm_word(const std::string& option, const std::string& value) {
 
 int run_sweep(const CommonOptions& common) {
   if (!sweep_options.collect_dir.empty()) {
-    if (!sweep_options.case_path.empty() || !sweep_options.vary.empty() || sweep_options.slurm)
-      throw InputError("tumble sweep --collect DIR takes the folder alone (its sweep.json holds the case and --vary)");
-    return collect_sweep(sweep_options.collect_dir);
+    const auto& c = sweep_options;
+    if (c.slurm || !c.out_dir.empty())
+      throw InputError("tumble sweep --collect DIR: not with --slurm or --out (DIR is the sweep's folder)");
+    if (c.case_path.empty() && c.vary.empty() && c.overrides.empty())
+      return collect_sweep(read_definition(c.collect_dir), c.collect_dir);
+    if (c.case_path.empty() || c.vary.empty())
+      throw InputError("tumble sweep --collect DIR: give the case and --vary together, or neither (then DIR/sweep.json "
+                       "holds them)");
+    for (const auto& v : c.vary) parse_vary(v);  // a malformed --vary refused before anything is written
+    return collect_given_sweep(c, c.collect_dir);
   }
   const auto& o = sweep_options;
   if (o.case_path.empty()) throw InputError("tumble sweep: give the case file (or --collect DIR)");
@@ -519,7 +546,8 @@ Command register_sweep(CLI::App& app) {
                   "at most this many tasks at once (--array=...%N; default no limit)")
       ->check(CLI::Range(1, 100000));
   cmd->add_option("--collect", sweep_options.collect_dir,
-                  "only write the summary (table and plot) of the sweep in this folder from the points that finished")
+                  "only write the summary (table and plot) of the sweep in this folder from the points that finished; "
+                  "with the case, --vary and --set: of that sweep (its sweep.json written if absent)")
       ->check(CLI::ExistingDirectory);
   return {cmd, run_sweep};
 }

@@ -22,6 +22,13 @@
    the same runs.csv as the study that ran them; a partial folder already
    in the way is set aside, not deleted; a kept run without rates.csv is
    refused with exit 2 naming the file.
+4b. `--collect --restore` from kept results lacking one point of a group:
+   exit 0, 11 restored, nothing run, the missing point named; runs.csv has
+   the 11 finished runs; the partial group's summary.csv has its one
+   finished point (tumble sweep --collect with the study's case, --vary and
+   --set, which writes sweep.json, so that `tumble sweep --collect DIR`
+   alone then works); --collect with another sweep's --vary, or a case
+   without --vary, is refused with exit 2.
 5. A definition with an unknown key is refused with exit 2 naming the key.
 6. The dispersion fit (run-study's fit_dispersion, the report's dispersion.csv):
    the step's variance F is 1 at tau = 0 and matches its one-mode limit
@@ -158,6 +165,31 @@ T.check(T.sha256(os.path.join(out2, "report", "runs.csv")) == before, "--restore
 aside = [d for d in os.listdir(os.path.dirname(partial)) if d.startswith(os.path.basename(partial) + ".incomplete-")]
 T.check(len(aside) == 1 and os.path.isfile(os.path.join(os.path.dirname(partial), aside[0], "user-note.txt")),
         f"--restore: the partial folder in the way was set aside ({aside})")
+# 4b. a group not complete: --collect --restore takes what there is, runs nothing
+kept3 = ctx.path("kept-partial")
+shutil.copytree(kept, kept3)
+gone = next(r["run_dir"] for r in runs if r["run_dir"].startswith("top-bottom-blades/") and r["baffle"] == "0.2")
+shutil.rmtree(os.path.join(kept3, gone))
+out3 = ctx.path("study-partial")
+p = run([a if a != out else out3 for a in base] + ["--restore", kept3, "--collect"])
+T.check(p.returncode == 0 and "11 finished point(s) restored" in p.stdout,
+        f"--collect --restore with one point missing: exit {p.returncode}, 11 restored")
+T.check("missing: top-bottom-blades (1 of 2 not finished)" in p.stdout, "--collect: the missing point is named")
+T.check(not any(os.path.isfile(os.path.join(out3, r["run_dir"], "checkpoint.h5")) for r in runs)
+        and not os.path.isdir(os.path.join(out3, gone)), "--collect: nothing ran")
+partial_runs = rows_of(os.path.join(out3, "report", "runs.csv"))
+T.check(sorted(r["run_dir"] for r in partial_runs) == sorted(r["run_dir"] for r in runs if r["run_dir"] != gone),
+        f"--collect: runs.csv has the 11 finished runs ({len(partial_runs)})")
+group3 = os.path.join(out3, "top-bottom-blades")
+T.check(len(rows_of(os.path.join(group3, "summary.csv"))) == 1 and os.path.isfile(os.path.join(group3, "sweep.json")),
+        "--collect: the partial group's summary has its finished point; its sweep.json written")
+p = run([ctx.tumble, "sweep", "--collect", group3])
+T.check(p.returncode == 0 and "1 of 2 runs finished" in p.stdout, f"tumble sweep --collect DIR alone then: {p.returncode}")
+p = run([ctx.tumble, "sweep", T.TINY_BLENDER, "--vary", "fill.seed=1", "--collect", group3])
+T.check(p.returncode == 2 and "defines another sweep" in p.stderr, "tumble sweep --collect with another sweep refused")
+p = run([ctx.tumble, "sweep", T.TINY_BLENDER, "--collect", group3])
+T.check(p.returncode == 2 and "--vary together" in p.stderr, "tumble sweep --collect with a case but no --vary refused")
+
 os.remove(os.path.join(kept, runs[1]["run_dir"], "rates.csv"))
 p = run([a if a != out else ctx.path("study-bad") for a in base] + ["--restore", kept])
 T.check(p.returncode == 2 and "rates.csv" in p.stderr and runs[1]["run_dir"] in p.stderr,
