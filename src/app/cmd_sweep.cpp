@@ -366,6 +366,8 @@ int collect_sweep(const SweepOptions& o, const std::string& root) {
 // another sweep is refused rather than replaced.
 int collect_given_sweep(SweepOptions o, const std::string& root) {
   o.out_dir = root;
+  std::vector<Axis> axes;
+  for (const auto& v : o.vary) axes.push_back(parse_vary(v));  // a malformed --vary refused before anything is written
   if (file_exists(root + "/sweep.json")) {
     const SweepOptions kept = read_definition(root);
     const std::string given = std::filesystem::absolute(o.case_path).string();
@@ -377,7 +379,8 @@ int collect_given_sweep(SweepOptions o, const std::string& root) {
   } else {
     write_definition(o, root);
   }
-  return collect_sweep(o, root);
+  write_summary(o, axes, root, {});
+  return 0;
 }
 
 // --slurm: the job-array script, one task per point not yet finished or
@@ -429,7 +432,6 @@ int run_sweep(const CommonOptions& common) {
     if (c.case_path.empty() || c.vary.empty())
       throw InputError("tumble sweep --collect DIR: give the case and --vary together, or neither (then DIR/sweep.json "
                        "holds them)");
-    for (const auto& v : c.vary) parse_vary(v);  // a malformed --vary refused before anything is written
     return collect_given_sweep(c, c.collect_dir);
   }
   const auto& o = sweep_options;
