@@ -15,9 +15,10 @@
 //    evaluations, but one kernel and no per-entry storage (the layout kept
 //    for GPUs until the half list is measured there).
 //
-// History is keyed by the pair's global ids: before each rebuild the old list
-// is kept in id terms, and every new entry looks up its old row (row search,
-// rows are short), so history survives rebuilds and particle re-ordering.
+// History is keyed by the pair's global ids: before each rebuild the entries
+// with a history are kept in id terms, and every new entry looks up its old
+// row (row search, rows are short), so history survives rebuilds and
+// particle re-ordering.
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <algorithm>
@@ -75,6 +76,13 @@ struct CandidateScan {
   }
 };
 
+// Whether entry e of a history table holds a history (any component not
+// zero): the entries the rebuild keeps.
+template <class History>
+KOKKOS_INLINE_FUNCTION bool has_history(const History& h, int e) {
+  return h(e, 0) != 0 || h(e, 1) != 0 || h(e, 2) != 0;
+}
+
 template <class Space>
 class NeighbourList {
  public:
@@ -116,24 +124,49 @@ class NeighbourList {
   }
 
   // Step 1 of a rebuild, before any re-ordering: remember the list by ids.
+  // Only the entries whose history is not zero are kept (the pairs that
+  // touch, or touched and have not let go): a pair without one transfers
+  // nothing, since a missing pair starts at zero too. In a dense bed that
+  // is about half of a full list's entries and a third of a half list's
+  // (skin 0.2 diameters), so the kept partner ids and histories cost that
+  // much less device memory than a second full-size copy of the list.
   void keep_for_transfer(const ParticleState<Space>& p) {
     old_.valid = builds > 0 && static_cast<int>(offsets.extent(0)) == p.n + 1;
     if (!old_.valid) return;
     const int n = p.n;
-    // The current offsets and history become the kept ones by a swap (no
-    // copy); only the partners' ids are written. All buffers are kept from
-    // build to build and grow by a fifth when too small: a device
-    // allocation and free costs more than the rest of a rebuild on a GPU.
-    std::swap(offsets, old_.offsets);
-    std::swap(history, old_.history);
-    grow(old_.partner_id, entries, "tumble::NeighbourList::old_partner_id");
+    // All buffers are kept from build to build and grow by a fifth when
+    // too small: a device allocation and free costs more than the rest of a
+    // rebuild on a GPU.
+    if (static_cast<int>(old_.offsets.extent(0)) != n + 1) old_.offsets = Ints("tumble::NeighbourList::old_offsets", n + 1);
+    if (static_cast<int>(counts_.extent(0)) != n) counts_ = Ints("tumble::NeighbourList::counts", n);
     if (static_cast<int>(old_.row_of_id.extent(0)) != n) old_.row_of_id = Ints("tumble::NeighbourList::old_row_of_id", n);
+    const Ints counts = counts_;
+    const auto off = offsets;
+    const auto hist = history;
+    Kokkos::parallel_for(
+        "tumble::NeighbourList::count_kept", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
+          int count = 0;
+          for (int e = off(i); e < off(i + 1); ++e) count += has_history(hist, e) ? 1 : 0;
+          counts(i) = count;
+        });
+    const int kept = prefix_sum(counts, old_.offsets, n);
+    grow(old_.partner_id, kept, "tumble::NeighbourList::old_partner_id");
+    grow(old_.history, kept, "tumble::NeighbourList::old_history");
     const auto id = p.id;
     const auto part = partners;
+    const auto ooff = old_.offsets;
     const auto pid = old_.partner_id;
+    const auto ohist = old_.history;
     Kokkos::parallel_for(
-        "tumble::NeighbourList::keep_ids", Kokkos::RangePolicy<Space>(0, entries),
-        KOKKOS_LAMBDA(int e) { pid(e) = id(part(e)); });
+        "tumble::NeighbourList::keep_ids", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
+          int k = ooff(i);
+          for (int e = off(i); e < off(i + 1); ++e) {
+            if (!has_history(hist, e)) continue;
+            pid(k) = id(part(e));
+            for (int c = 0; c < 3; ++c) ohist(k, c) = hist(e, c);
+            ++k;
+          }
+        });
     const auto row = old_.row_of_id;
     Kokkos::parallel_for(
         "tumble::NeighbourList::keep_rows", Kokkos::RangePolicy<Space>(0, n),

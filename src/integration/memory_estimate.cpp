@@ -15,6 +15,10 @@ namespace tumble {
 namespace {
 
 constexpr double candidates_per_particle = 14.0;
+// Pairs that touch, counted from both sides: a random dense packing of
+// spheres has about 6 contacts a particle (the coordination number of random
+// close packing), with a margin for beds pressed harder or polydisperse.
+constexpr double contacts_per_particle = 8.0;
 constexpr double spare = 1.2;  // NeighbourList::grow keeps a fifth more
 
 std::string gib(double bytes) {
@@ -35,15 +39,17 @@ DeviceMemoryEstimate estimate_device_memory(const Model& model) {
   // and 1/I in the state's precision (core/precision.hpp).
   const double real = sizeof(StateReal);
   const double state = 3 * 32.0 + 4 * real + 3 * real + real + 4.0 + 8.0 + 4.0 + 2 * 4.0 + 8 * 4.0;
-  // Per stored entry: partner, history, the rebuild's kept history and
-  // partner id; in the deterministic mode a half list's entry also 64 bytes
-  // of results and its place in the transposed index. The half list stores
-  // half the candidates; the atomic mode always uses it. The deterministic
-  // mode's layout may depend on the backend ("auto"): the larger is taken.
+  // Per stored entry: partner and history; in the deterministic mode a
+  // half list's entry also 64 bytes of results and its place in the
+  // transposed index. Per pair with a history (touching), the rebuild's
+  // kept history and partner id. The half list stores half the candidates
+  // and contacts; the atomic mode always uses it. The deterministic mode's
+  // layout may depend on the backend ("auto"): the larger is taken.
   const bool atomic = model.accumulation == Accumulation::atomic;
-  const double entry = 4.0 + 3 * real + 3 * real + 8.0;
-  const double full_list = atomic ? 0.0 : candidates_per_particle * entry;
-  const double half_list = 0.5 * candidates_per_particle * (entry + (atomic ? 0.0 : 8 * real + 4.0));
+  const double entry = 4.0 + 3 * real, kept = 3 * real + 8.0;
+  const double full_list = atomic ? 0.0 : candidates_per_particle * entry + contacts_per_particle * kept;
+  const double half_list =
+      0.5 * (candidates_per_particle * (entry + (atomic ? 0.0 : 8 * real + 4.0)) + contacts_per_particle * kept);
   // Offsets, counts, kept offsets, row of id, transposed offsets; build positions.
   const double rows = 5 * 4.0 + 24.0;
   const double wall_history = walls * 3 * real + 8.0 + 4.0;  // per wall, the drive torque and the touched mask
