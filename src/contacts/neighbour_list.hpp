@@ -126,10 +126,11 @@ class NeighbourList {
   // Step 1 of a rebuild, before any re-ordering: remember the list by ids.
   // Only the entries whose history is not zero are kept (the pairs that
   // touch, or touched and have not let go): a pair without one transfers
-  // nothing, since a missing pair starts at zero too. In a dense bed that
-  // is about half of a full list's entries and a third of a half list's
-  // (skin 0.2 diameters), so the kept partner ids and histories cost that
-  // much less device memory than a second full-size copy of the list.
+  // nothing, since a missing pair starts at zero too. In the rotating bed
+  // of cases/tote_small.toml that is 58 % of the entries in either layout
+  // (skin 0.2 diameters; benchmarks/RESULTS.md, 2026-12-18), so the kept
+  // partner ids and histories cost that much less device memory than a
+  // second full-size copy of the list.
   void keep_for_transfer(const ParticleState<Space>& p) {
     old_.valid = builds > 0 && static_cast<int>(offsets.extent(0)) == p.n + 1;
     if (!old_.valid) return;
