@@ -139,21 +139,22 @@ class NeighbourList {
     // too small: a device allocation and free costs more than the rest of a
     // rebuild on a GPU.
     if (static_cast<int>(old_.offsets.extent(0)) != n + 1) old_.offsets = Ints("tumble::NeighbourList::old_offsets", n + 1);
-    if (static_cast<int>(counts_.extent(0)) != n) counts_ = Ints("tumble::NeighbourList::counts", n);
     if (static_cast<int>(old_.row_of_id.extent(0)) != n) old_.row_of_id = Ints("tumble::NeighbourList::old_row_of_id", n);
-    const Ints counts = counts_;
+    const Ints counts = row_counts(n);
     const auto off = offsets;
     const auto hist = history;
+    const auto id = p.id;
+    const auto row = old_.row_of_id;
     Kokkos::parallel_for(
         "tumble::NeighbourList::count_kept", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
           int count = 0;
           for (int e = off(i); e < off(i + 1); ++e) count += has_history(hist, e) ? 1 : 0;
           counts(i) = count;
+          row(id(i)) = i;  // the row of each id, for the transfer
         });
     const int kept = prefix_sum(counts, old_.offsets, n);
     grow(old_.partner_id, kept, "tumble::NeighbourList::old_partner_id");
     grow(old_.history, kept, "tumble::NeighbourList::old_history");
-    const auto id = p.id;
     const auto part = partners;
     const auto ooff = old_.offsets;
     const auto pid = old_.partner_id;
@@ -168,10 +169,6 @@ class NeighbourList {
             ++k;
           }
         });
-    const auto row = old_.row_of_id;
-    Kokkos::parallel_for(
-        "tumble::NeighbourList::keep_rows", Kokkos::RangePolicy<Space>(0, n),
-        KOKKOS_LAMBDA(int i) { row(id(i)) = i; });
   }
 
   // Step 2: the new list from a cell grid binned at the current positions;
@@ -183,8 +180,7 @@ class NeighbourList {
     const CandidateScan<Space> visit{p.pos, skin, grid.shape, grid.cell_start, grid.cell_particles, grid.cell_of};
     const bool only_higher = half;  // half list: partners above the row only
 
-    if (static_cast<int>(counts_.extent(0)) != n) counts_ = Ints("tumble::NeighbourList::counts", n);
-    const Ints counts = counts_;
+    const Ints counts = row_counts(n);
     Kokkos::parallel_for(
         "tumble::NeighbourList::count", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
           int count = 0;
@@ -281,8 +277,7 @@ class NeighbourList {
       partner_offsets = Ints("tumble::NeighbourList::partner_offsets", n + 1);
     grow(partner_entries, entries, "tumble::NeighbourList::partner_entries");
     grow(results, entries, "tumble::NeighbourList::results");
-    if (static_cast<int>(counts_.extent(0)) != n) counts_ = Ints("tumble::NeighbourList::counts", n);
-    const Ints counts = counts_;
+    const Ints counts = row_counts(n);
     const auto off = offsets;
     const auto part = partners;
     Kokkos::deep_copy(counts, 0);
@@ -340,6 +335,12 @@ class NeighbourList {
 
  private:
   Ints counts_;  // per-row counts, kept between builds
+
+  // counts_ sized for n rows (contents not kept).
+  Ints row_counts(int n) {
+    if (static_cast<int>(counts_.extent(0)) != n) counts_ = Ints("tumble::NeighbourList::counts", n);
+    return counts_;
+  }
   struct Kept {
     bool valid = false;
     Ints offsets;
