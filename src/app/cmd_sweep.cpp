@@ -352,9 +352,13 @@ void write_summary(const SweepOptions& o, const std::vector<Axis>& axes, const s
   summary.write(root, axes);
 }
 
-int collect_sweep(const SweepOptions& o, const std::string& root) {
+std::vector<Axis> parse_axes(const SweepOptions& o) {
   std::vector<Axis> axes;
   for (const auto& v : o.vary) axes.push_back(parse_vary(v));
+  return axes;
+}
+
+int collect_sweep(const SweepOptions& o, const std::vector<Axis>& axes, const std::string& root) {
   write_summary(o, axes, root, {});
   return 0;
 }
@@ -366,8 +370,7 @@ int collect_sweep(const SweepOptions& o, const std::string& root) {
 // another sweep is refused rather than replaced.
 int collect_given_sweep(SweepOptions o, const std::string& root) {
   o.out_dir = root;
-  std::vector<Axis> axes;
-  for (const auto& v : o.vary) axes.push_back(parse_vary(v));  // a malformed --vary refused before anything is written
+  const std::vector<Axis> axes = parse_axes(o);  // a malformed --vary refused before anything is written
   if (file_exists(root + "/sweep.json")) {
     const SweepOptions kept = read_definition(root);
     const std::string given = std::filesystem::absolute(o.case_path).string();
@@ -379,8 +382,7 @@ int collect_given_sweep(SweepOptions o, const std::string& root) {
   } else {
     write_definition(o, root);
   }
-  write_summary(o, axes, root, {});
-  return 0;
+  return collect_sweep(o, axes, root);
 }
 
 // --slurm: the job-array script, one task per point not yet finished or
@@ -427,8 +429,10 @@ int run_sweep(const CommonOptions& common) {
     const auto& c = sweep_options;
     if (c.slurm || !c.out_dir.empty())
       throw InputError("tumble sweep --collect DIR: not with --slurm or --out (DIR is the sweep's folder)");
-    if (c.case_path.empty() && c.vary.empty() && c.overrides.empty())
-      return collect_sweep(read_definition(c.collect_dir), c.collect_dir);
+    if (c.case_path.empty() && c.vary.empty() && c.overrides.empty()) {
+      const SweepOptions kept = read_definition(c.collect_dir);
+      return collect_sweep(kept, parse_axes(kept), c.collect_dir);
+    }
     if (c.case_path.empty() || c.vary.empty())
       throw InputError("tumble sweep --collect DIR: give the case and --vary together, or neither (then DIR/sweep.json "
                        "holds them)");
@@ -437,8 +441,7 @@ int run_sweep(const CommonOptions& common) {
   const auto& o = sweep_options;
   if (o.case_path.empty()) throw InputError("tumble sweep: give the case file (or --collect DIR)");
   if (o.submit && !o.slurm) throw InputError("tumble sweep: --submit goes with --slurm");
-  std::vector<Axis> axes;
-  for (const auto& v : o.vary) axes.push_back(parse_vary(v));
+  const std::vector<Axis> axes = parse_axes(o);
   if (axes.empty()) throw InputError("tumble sweep: give at least one --vary key=v1,v2,...");
   const std::string root = o.out_dir.empty() ? default_run_directory(o.case_path) + "-sweep" : o.out_dir;
 
