@@ -408,6 +408,9 @@ void BlenderRun::write_summary(const analysis::IndexRates& rates) const {
     j["final"] = {{"revolutions", last.revolutions}, {"full", index(last.full)}, {"axial", index(last.axial)},
                   {"radial", index(last.radial)}};
   }
+  // Wall contacts that found no free history slot (walls/wall_forces.hpp):
+  // 0 in a healthy run; counted since the run started or was resumed.
+  j["wall_history_lost"] = engine_.counters().wall_history_lost;
   j["rates"] = {{"full", fit(rates.full)}, {"axial", fit(rates.axial)}, {"radial", fit(rates.radial)}};
   const analysis::DriveSummary drive = analysis::summarise_drive(drive_, progress_.rotation_start + b_.ramp_time);
   j["drive"] = {{"samples_at_full_speed", drive.count}, {"mean_torque_nm", drive.mean_torque_nm},
@@ -462,6 +465,10 @@ int BlenderRun::finish() {
   std::string message;
   const bool plotted = analysis::plot_mixing_curves(samples_, paths_.curves(), plot_title(), &message, rates);
   write_summary(rates);
+  if (const long lost = engine_.counters().wall_history_lost; lost > 0)
+    std::cerr << "warning: " << lost << " wall contact steps found all " << wall_history_slots
+              << " history slots of their particle taken, and restarted their tangential history at zero "
+                 "(a particle touching more walls at once than that)\n";
   io::write_file_atomically(paths_.done_marker(), "finished at t = " + format_number("%.9g", engine_.time()) + " s\n");
   std::cout << "tumble: " << engine_.particle_count() << " particles, " << b_.revolutions << " revolutions on "
             << engine_.backend() << "\n"

@@ -148,7 +148,7 @@ KOKKOS_INLINE_FUNCTION void store_total(const ParticleState<Space>& p, int i, Ve
 
 // Particle i's walls shared by the vector lanes of team member m (wall k
 // to one lane, joined by Kokkos' fixed shuffle tree, so the result does not
-// depend on scheduling), the mask and drive torque stored by one lane. Why:
+// depend on scheduling), the drive torque stored by one lane. Why:
 // evaluated by one lane, as before, the study's 11 walls kept the particle's
 // other lanes idle, and the walls cost more inside the contact kernel than
 // alone (2026-12-17: contacts 168 us a step against pairs alone 115 plus
@@ -157,13 +157,13 @@ template <class Space, class Member>
 KOKKOS_INLINE_FUNCTION WallSum walls_on_lanes(const Member& m, const WallContactSum<Space>& walls_of, int i) {
   WallSum total;
   if (walls_of.nw == 0) return total;
-  const std::uint32_t was = walls_of.touched_before(i);
+  const Tags was = walls_of.tags_before(i);
   const Vec3 xi = load3(walls_of.p.pos, i);
   const double r = walls_of.p.pos(i, 3);
   Kokkos::parallel_reduce(
       Kokkos::ThreadVectorRange(m, walls_of.nw), [&](int k, WallSum& part) { walls_of.add_wall(i, k, was, xi, r, part); },
       total);
-  Kokkos::single(Kokkos::PerThread(m), [&]() { walls_of.finish(i, was, total); });
+  Kokkos::single(Kokkos::PerThread(m), [&]() { walls_of.finish(i, total); });
   return total;
 }
 

@@ -10,6 +10,7 @@
 
 #include "core/error.hpp"
 #include "core/precision.hpp"
+#include "walls/wall_spec.hpp"
 
 namespace tumble {
 namespace {
@@ -52,7 +53,8 @@ DeviceMemoryEstimate estimate_device_memory(const Model& model) {
       0.5 * (candidates_per_particle * (entry + (atomic ? 0.0 : 8 * real + 4.0)) + contacts_per_particle * kept);
   // Offsets, counts, kept offsets, row of id, transposed offsets; build positions.
   const double rows = 5 * 4.0 + 24.0;
-  const double wall_history = walls * 3 * real + 8.0 + 4.0;  // per wall, the drive torque and the touched mask
+  // History slots (walls/wall_forces.hpp), their tags and the drive torque.
+  const double wall_history = std::min(walls, double(wall_history_slots)) * 3 * real + 8.0 + 8.0;
   DeviceMemoryEstimate e;
   e.particle_bytes = n * (state + spare * std::max(full_list, half_list) + rows + wall_history) +
                      4096 * 4.0;

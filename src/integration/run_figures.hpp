@@ -11,6 +11,9 @@ struct StepCounters {
   long steps = 0;
   long list_builds = 0;
   long reorders = 0;
+  // Wall contact steps that found every history slot of their particle
+  // taken (walls/wall_forces.hpp): their tangential history restarted at zero.
+  long wall_history_lost = 0;
 };
 
 // Seconds for one evaluation of each force stage, averaged over a few

@@ -52,6 +52,7 @@ class Simulation {
   double dt() const { return model_.dt; }
   const Model& model() const { return model_; }
   const StepCounters& counters() const { return counters_; }
+  long wall_history_lost() const { return wall_contacts_.lost_count(); }  // reads the device
   BodyMotion body_motion() const { return motion_at(time_); }
   int particle_count() const { return p_.n; }
   int neighbour_entries() const { return list_.entries; }  // stored entries (one per pair in a half list)

@@ -24,7 +24,11 @@ class SimulationEngine final : public Engine {
   long step_count() const override { return sim_.step_count(); }
   double dt() const override { return sim_.dt(); }
   int particle_count() const override { return sim_.particle_count(); }
-  StepCounters counters() const override { return sim_.counters(); }
+  StepCounters counters() const override {
+    StepCounters c = sim_.counters();
+    c.wall_history_lost = sim_.wall_history_lost();
+    return c;
+  }
   BodyMotion body_motion() const override { return sim_.body_motion(); }
 
   HostParticles download() const override { return sim_.download(); }

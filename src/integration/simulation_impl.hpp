@@ -170,12 +170,10 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
                                                     model.wall_materials, model, true);
 
   upload_walls(r_max);
-  wall_contacts_.history = typename WallContacts<Space>::History(
-      "tumble::Walls::history", std::max<std::size_t>(1, std::size_t(n) * walls_.count));
-  wall_contacts_.touched = Kokkos::View<std::uint32_t*, Space>("tumble::Walls::touched", std::max(1, n));
-  wall_contacts_.drive = Kokkos::View<double*, Space>("tumble::Walls::drive_torque", std::max(1, n));
-  wall_contacts_.escape = Kokkos::View<long long, Space>("tumble::Walls::escape");
-  wall_contacts_.reset_escape();
+  if (walls_.count > WallContacts<Space>::max_walls)
+    throw InputError("simulation: " + std::to_string(walls_.count) + " walls, at most " +
+                     std::to_string(WallContacts<Space>::max_walls));
+  wall_contacts_.allocate(n, walls_.count);
 
   if (n > 0) {
     rebuild(model.reorder_every > 0);
@@ -203,7 +201,7 @@ void Simulation<Space>::rebuild(bool reorder) {
     if (static_cast<int>(order_.extent(0)) != p_.n) order_ = Kokkos::View<int*, Space>("tumble::particles::order", p_.n);
     spatial_order(grid_, p_.n, order_);
     permute_particles(p_, order_);
-    permute_wall_history(wall_contacts_, walls_.count, order_);
+    permute_wall_history(wall_contacts_, order_);
     grid_.bin(p_, cell_size_);
     ++counters_.reorders;
   }
@@ -436,10 +434,12 @@ template <class Space>
 ForceProfile Simulation<Space>::profile_forces(int repeats) {
   decltype(list_.history) pair_history("tumble::profile::pair_history", list_.history.extent(0));
   decltype(wall_contacts_.history) wall_history("tumble::profile::wall_history", wall_contacts_.history.extent(0));
+  decltype(wall_contacts_.tags) wall_tags("tumble::profile::wall_tags", wall_contacts_.tags.extent(0));
   WallSet<Space> no_walls = walls_;  // the pair contacts alone
   no_walls.count = 0;
   Kokkos::deep_copy(pair_history, list_.history);
   Kokkos::deep_copy(wall_history, wall_contacts_.history);
+  Kokkos::deep_copy(wall_tags, wall_contacts_.tags);
   const BodyMotion motion = motion_at(time_);
   Kokkos::fence();
   Kokkos::Timer timer;
@@ -455,7 +455,7 @@ ForceProfile Simulation<Space>::profile_forces(int repeats) {
   t.wall_seconds = timer.seconds() / repeats;
   Kokkos::deep_copy(list_.history, pair_history);
   Kokkos::deep_copy(wall_contacts_.history, wall_history);
-  wall_contacts_.all_touched();
+  Kokkos::deep_copy(wall_contacts_.tags, wall_tags);
   Kokkos::fence();
   timer.reset();
   for (int r = 0; r < repeats; ++r) rebuild(false);
@@ -585,9 +585,7 @@ std::size_t Simulation<Space>::wall_grid_bytes() const {
 
 template <class Space>
 std::size_t Simulation<Space>::device_bytes() const {
-  return p_.bytes() + list_.bytes() + wall_grid_bytes() +
-         wall_contacts_.history.extent(0) * 3 * sizeof(double) + wall_contacts_.drive.extent(0) * sizeof(double) +
-         wall_contacts_.touched.extent(0) * sizeof(std::uint32_t) +
+  return p_.bytes() + list_.bytes() + wall_grid_bytes() + wall_contacts_.bytes() +
          (grid_.cell_start.extent(0) + 2 * grid_.cell_of.extent(0)) * sizeof(int);
 }
 

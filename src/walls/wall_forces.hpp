@@ -1,11 +1,17 @@
 // walls/wall_forces: contacts of every particle with every wall, through the
 // same law as particle-particle (a wall is a body of infinite radius and
-// mass: R* = R_i, m* = m_i). One history slot per particle and wall, and
-// per particle a mask of the slots that may hold a non-zero history: a
-// particle touches one to three of the study's 11 walls, and clearing the
-// other slots at every step wrote 264 bytes per particle and step for
-// nothing. A slot whose bit is clear holds zeros, so it is neither read
-// nor cleared; the results are bitwise those of clearing every slot.
+// mass: R* = R_i, m* = m_i). The tangential history lives in a few slots per
+// particle (WallContacts::slots), each tagged with its wall, not in one slot
+// per particle and wall: a particle touches one to three of the study's 11
+// walls at a time, and 11 slots of 3 doubles were 264 bytes a particle, the
+// largest item of the GPU's memory after the list (2026-12-17). A wall that
+// starts touching claims a free slot (one compare-and-swap on the
+// particle's packed tags, so the GPU lanes that share a particle's walls
+// cannot take the same slot); one that lets go frees it. Which slot a wall
+// gets never enters a force, so the results are bitwise those of one slot
+// per wall, unless a particle touches more walls at once than it has slots:
+// that contact then starts from zero history every step, and is counted
+// (`lost`, reported by the run) rather than silently dropped.
 // `WallContactSum` evaluates the walls of one particle; contacts/pair_forces
 // calls it in the same kernel as the particle's pair contacts (one pass over
 // the particles instead of two), and compute_wall_forces runs it alone.
@@ -28,6 +34,8 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
+#include <stdexcept>
+#include <string>
 
 #include "laws/hertz_mindlin.hpp"
 #include "particles/particle_state.hpp"
@@ -37,53 +45,108 @@
 
 namespace tumble {
 
+// A particle's slot tags: 16 bits a slot (unsigned long long, the type
+// every backend's 64-bit atomics take).
+using Tags = unsigned long long;
+
 template <class Space>
 struct WallContacts {
-  // Tangential history per particle and wall, in the state's precision (core/precision.hpp).
+  // History slots per particle (fewer when the case has fewer walls).
+  static constexpr int slots = wall_history_slots;
+  // A slot's tag is its wall's index + 1 in 16 bits of the particle's word
+  // (0: free), so a case may have this many walls.
+  static constexpr int max_walls = 0xFFFF - 1;
+  // Tangential history per particle and slot, in the state's precision (core/precision.hpp).
   using History = Kokkos::View<StateReal* [3], Kokkos::LayoutRight, Space>;
-  History history;  // [i * walls + k]
-  // Bit k of touched(i) clear: history slot (i, k) holds zeros. A set bit
-  // promises nothing, so `all_touched` is always safe (after a restore).
-  Kokkos::View<std::uint32_t*, Space> touched;
+  History history;  // [i * slot_count + j]
+  Kokkos::View<Tags*, Space> tags;  // per particle, 16 bits per slot
+  int slot_count = 0;                         // min(walls, slots)
   Kokkos::View<laws::PairParams*, Space> params;  // [particle material * wall materials + wall material]
   int wall_materials = 0;
   Kokkos::View<long long, Space> escape;          // lowest id * walls + wall that escaped; no_escape if none
   static constexpr long long no_escape = LLONG_MAX;
+  // Contact steps that found every slot of their particle taken (history lost).
+  Kokkos::View<unsigned long long, Space> lost;
   // Per particle, from the last force evaluation: the torque about the
   // rotation axis (axis component, N m) that the turning walls exert on it;
   // summed, the torque the drive must supply to keep the body turning
   // (the particles push back on the walls with the opposite torque).
   Kokkos::View<double*, Space> drive;
 
+  // Sized for n particles and `walls` walls, every slot free.
+  void allocate(int n, int walls) {
+    if (walls > max_walls)
+      throw std::invalid_argument("walls: " + std::to_string(walls) + " walls, at most " + std::to_string(max_walls));
+    slot_count = std::min(walls, slots);
+    history = History("tumble::Walls::history", std::max<std::size_t>(1, std::size_t(n) * slot_count));
+    tags = Kokkos::View<Tags*, Space>("tumble::Walls::slot_tags", std::max(1, n));
+    drive = Kokkos::View<double*, Space>("tumble::Walls::drive_torque", std::max(1, n));
+    escape = Kokkos::View<long long, Space>("tumble::Walls::escape");
+    lost = Kokkos::View<unsigned long long, Space>("tumble::Walls::lost");
+    reset_escape();
+  }
   void reset_escape() { Kokkos::deep_copy(escape, no_escape); }
-  void all_touched() { Kokkos::deep_copy(touched, ~std::uint32_t(0)); }
-  // Up to this many walls the mask is kept; beyond, every slot is treated as touched.
-  static constexpr int masked_walls = 32;
+  std::size_t bytes() const {
+    return history.extent(0) * 3 * sizeof(StateReal) + tags.extent(0) * sizeof(Tags) +
+           drive.extent(0) * sizeof(double);
+  }
+  long lost_count() const {
+    unsigned long long l = 0;
+    Kokkos::deep_copy(l, lost);
+    return static_cast<long>(l);
+  }
 
-  // The history as the named host array "wall_history" ([n * walls][3]) of
-  // checkpoints, and back; restore throws std::runtime_error on a size that
-  // does not match the case.
+  // The history as the named host array "wall_history" ([n * walls][3],
+  // one row per particle and wall, zeros where none) of checkpoints, and
+  // back; restore throws std::runtime_error on a size that does not match
+  // the case.
   // The drive torques travel too ("wall_drive_torque", [n][1]), so that a
   // resumed run's first sample reports them as the uninterrupted run does;
   // a checkpoint without them (before 2026-12-15) restores zeros.
   void save(StateArrays& out, int n, int walls) const {
     const auto h = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), history);
+    const auto g = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), tags);
     NamedTable<double>& t = out.reals["wall_history"];
     t.cols = 3;
-    t.values.assign(h.data(), h.data() + 3 * std::size_t(n) * walls);
+    t.values.assign(3 * std::size_t(n) * walls, 0.0);
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < slot_count; ++j) {
+        const int tag = static_cast<int>((g(i) >> (16 * j)) & 0xFFFF);
+        if (tag == 0) continue;
+        for (int c = 0; c < 3; ++c) t.values[3 * (std::size_t(i) * walls + tag - 1) + c] = h(std::size_t(i) * slot_count + j, c);
+      }
     const auto d = Kokkos::create_mirror_view_and_copy(Kokkos::HostSpace(), drive);
     NamedTable<double>& td = out.reals["wall_drive_torque"];
     td.cols = 1;
     td.values.assign(d.data(), d.data() + std::size_t(n));
   }
+  // A row of zeros needs no slot (zero is what a free slot starts at). A
+  // file with more non-zero rows for one particle than it has slots (not
+  // written by this version) keeps the first ones, and the rest count as lost.
   void restore(const StateArrays& in, int n, int walls) {
     const auto& values = in.real("wall_history", std::size_t(n) * walls, 3).values;
-    if (!values.empty()) {
-      auto h = Kokkos::create_mirror_view(history);
-      std::copy(values.begin(), values.end(), h.data());
-      Kokkos::deep_copy(history, h);
+    auto h = Kokkos::create_mirror_view(history);
+    auto g = Kokkos::create_mirror_view(tags);
+    unsigned long long dropped = 0;
+    for (int i = 0; i < n; ++i) {
+      Tags packed = 0;
+      int j = 0;
+      for (int k = 0; k < walls && !values.empty(); ++k) {
+        const double* row = values.data() + 3 * (std::size_t(i) * walls + k);
+        if (row[0] == 0.0 && row[1] == 0.0 && row[2] == 0.0) continue;
+        if (j == slot_count) {
+          ++dropped;
+          continue;
+        }
+        for (int c = 0; c < 3; ++c) h(std::size_t(i) * slot_count + j, c) = static_cast<StateReal>(row[c]);
+        packed |= Tags(k + 1) << (16 * j);
+        ++j;
+      }
+      g(i) = packed;
     }
-    all_touched();
+    Kokkos::deep_copy(history, h);
+    Kokkos::deep_copy(tags, g);
+    Kokkos::deep_copy(lost, dropped);
     Kokkos::deep_copy(drive, 0.0);
     if (in.reals.count("wall_drive_torque") == 0) return;
     const auto& torques = in.real("wall_drive_torque", std::size_t(n), 1).values;
@@ -95,20 +158,17 @@ struct WallContacts {
 
 // The wall contacts of one particle, or of some of its walls: a reduction
 // value across the vector lanes that share a particle on a GPU (Kokkos joins
-// it with += and starts it default-constructed), so the touched bits are
-// joined too.
+// it with += and starts it default-constructed).
 struct WallSum {
   Vec3 force{0.0, 0.0, 0.0};
   Vec3 torque{0.0, 0.0, 0.0};
   double rolling = 0.0;
-  double drive = 0.0;       // torque of the turning walls on the particle about the rotation axis
-  std::uint32_t touched = 0;  // bit k: wall k touches (its history slot is now non-zero)
+  double drive = 0.0;  // torque of the turning walls on the particle about the rotation axis
   KOKKOS_INLINE_FUNCTION WallSum& operator+=(const WallSum& o) {
     force += o.force;
     torque += o.torque;
     rolling += o.rolling;
     drive += o.drive;
-    touched |= o.touched;
     return *this;
   }
   KOKKOS_INLINE_FUNCTION void operator+=(const volatile WallSum& o) volatile {
@@ -120,7 +180,6 @@ struct WallSum {
     torque.z += o.torque.z;
     rolling += o.rolling;
     drive += o.drive;
-    touched |= o.touched;
   }
 };
 
@@ -132,59 +191,85 @@ struct WallContactSum {
   Kokkos::View<int*, Space> band_slot;
   Kokkos::View<BandNode*, Space> band_nodes;
   typename WallContacts<Space>::History hist;
-  Kokkos::View<std::uint32_t*, Space> touched;
+  Kokkos::View<Tags*, Space> tags;
+  Kokkos::View<unsigned long long, Space> lost;
   Kokkos::View<laws::PairParams*, Space> params;
   Kokkos::View<long long, Space> escape;
   Kokkos::View<double*, Space> drive;
   ContactLogView<Space> log;  // per slot i * nw + k (contacts/contact_log.hpp); empty: not kept
   BodyMotion body;
   double dt;
-  int nw, nwm;
+  int nw, nwm, ns;  // walls, wall materials, history slots per particle
 
   WallContactSum(const ParticleState<Space>& state, const WallSet<Space>& walls, const WallContacts<Space>& contacts,
                  const BodyMotion& motion, double step, const ContactLogView<Space>& wall_log = {})
       : p(state), specs(walls.specs), band_slot(walls.band_slot), band_nodes(walls.band_nodes),
-        hist(contacts.history), touched(contacts.touched), params(contacts.params), escape(contacts.escape),
-        drive(contacts.drive), log(wall_log), body(motion), dt(step), nw(walls.count), nwm(contacts.wall_materials) {}
+        hist(contacts.history), tags(contacts.tags), lost(contacts.lost), params(contacts.params),
+        escape(contacts.escape), drive(contacts.drive), log(wall_log), body(motion), dt(step), nw(walls.count),
+        nwm(contacts.wall_materials), ns(contacts.slot_count) {}
 
-  // Clears slot (i, k) unless its bit in `was` says it already holds zeros.
-  KOKKOS_INLINE_FUNCTION void clear(int i, int k, std::uint32_t was) const {
-    if (was & (std::uint32_t(1) << (k & 31)))
-      hist(i * nw + k, 0) = hist(i * nw + k, 1) = hist(i * nw + k, 2) = 0.0;
+  // The slot of particle i that holds wall k's history in the tags `was`
+  // (read once per particle, before its walls), or -1.
+  KOKKOS_INLINE_FUNCTION int slot_of(Tags was, int k) const {
+    if (was == 0) return -1;  // most particles touch no wall: one test for all their walls
+    for (int j = 0; j < ns; ++j)
+      if (((was >> (16 * j)) & 0xFFFF) == Tags(k + 1)) return j;
+    return -1;
   }
 
-  // The mask of particle i's slots that may hold a non-zero history, read
-  // once per particle before its walls are evaluated (all set above
-  // masked_walls walls).
-  KOKKOS_INLINE_FUNCTION std::uint32_t touched_before(int i) const {
-    return nw <= WallContacts<Space>::masked_walls ? touched(i) : ~std::uint32_t(0);
+  // Wall k no longer touches particle i: its slot, if it had one, is freed.
+  // Only wall k's lane changes a slot tagged k, so the bits are cleared
+  // without a compare-and-swap.
+  KOKKOS_INLINE_FUNCTION void release(int i, int k, Tags was) const {
+    const int j = slot_of(was, k);
+    if (j >= 0) Kokkos::atomic_fetch_and(&tags(i), ~(Tags(0xFFFF) << (16 * j)));
   }
+
+  // A free slot of particle i for wall k, taken by compare-and-swap, as
+  // other lanes may be taking or freeing slots of the same particle; -1
+  // (and one more lost contact) when every slot is taken.
+  KOKKOS_INLINE_FUNCTION int claim(int i, int k) const {
+    Tags now = Kokkos::atomic_fetch_add(&tags(i), Tags(0));
+    for (;;) {
+      int j = 0;
+      while (j < ns && ((now >> (16 * j)) & 0xFFFF) != 0) ++j;
+      if (j == ns) {
+        Kokkos::atomic_increment(&lost());
+        return -1;
+      }
+      const Tags want = now | (Tags(k + 1) << (16 * j));
+      const Tags seen = Kokkos::atomic_compare_exchange(&tags(i), now, want);
+      if (seen == now) return j;
+      now = seen;
+    }
+  }
+
+  // Particle i's slot tags, read once before its walls are evaluated.
+  KOKKOS_INLINE_FUNCTION Tags tags_before(int i) const { return tags(i); }
 
   // Every wall of particle i, in order.
   KOKKOS_INLINE_FUNCTION WallSum operator()(int i) const {
     WallSum sum;
-    const std::uint32_t was = touched_before(i);
+    const Tags was = tags_before(i);
     const Vec3 xi = load3(p.pos, i);
     const double r = p.pos(i, 3);
     for (int k = 0; k < nw; ++k) add_wall(i, k, was, xi, r, sum);
-    finish(i, was, sum);
+    finish(i, sum);
     return sum;
   }
 
   // Once all of particle i's walls are in `sum` (on a GPU, from every lane):
-  // the new mask and the drive torque are stored.
-  KOKKOS_INLINE_FUNCTION void finish(int i, std::uint32_t was, const WallSum& sum) const {
-    if (nw <= WallContacts<Space>::masked_walls && sum.touched != was) touched(i) = sum.touched;
-    drive(i) = sum.drive;
-  }
+  // the drive torque is stored.
+  KOKKOS_INLINE_FUNCTION void finish(int i, const WallSum& sum) const { drive(i) = sum.drive; }
 
   // Wall k of particle i (centre xi, radius r), added to `sum`; `was` is
-  // touched_before(i). Walls are independent of each other (own slot, own
-  // log row), so the lanes of a GPU kernel may take them in any split.
+  // tags_before(i). Walls are independent of each other (own slot, own log
+  // row, slots claimed atomically), so the lanes of a GPU kernel may take
+  // them in any split.
   // Forced inline: as a plain inline function the CPU compiler called it
   // once per wall, and the walls alone took 35 % longer (tote_small with
   // planes, 2 threads, 2026-12-17; benchmarks/RESULTS.md).
-  KOKKOS_FORCEINLINE_FUNCTION void add_wall(int i, int k, std::uint32_t was, Vec3 xi, double r, WallSum& sum) const {
+  KOKKOS_FORCEINLINE_FUNCTION void add_wall(int i, int k, Tags was, Vec3 xi, double r, WallSum& sum) const {
     log_no_contact(log, i * nw + k);  // overwritten below if it touches
     const WallSpec& w = specs(k);
     const Vec3 xb = w.rotating ? transpose_times(body.rotation, xi - body.centre) + body.centre : xi;
@@ -198,7 +283,7 @@ struct WallContactSum {
       // reach plus the radius cannot touch it.
       const double reach = w.reach + r;
       if (norm2(xb - w.point) > reach * reach) {
-        clear(i, k, was);
+        release(i, k, was);
         return;
       }
       const SolidDistance s = w.kind == WallKind::box
@@ -213,11 +298,11 @@ struct WallContactSum {
         // Outside the node box (lost, if the grid contains), or behind the surface.
         if (slot == band_solid || w.containment)
           Kokkos::atomic_fetch_min(&escape(), static_cast<long long>(p.id(i)) * nw + k);
-        clear(i, k, was);
+        release(i, k, was);
         return;
       }
       if (slot == band_far) {
-        clear(i, k, was);  // far from this wall: no contact, and on its free side
+        release(i, k, was);  // far from this wall: no contact, and on its free side
         return;
       }
       const auto s = sample_band_block(cell, band_nodes.data() + std::size_t(slot) * band_block_nodes);
@@ -228,7 +313,7 @@ struct WallContactSum {
     const double overlap = r - phi;
     const double g2 = norm2(grad);
     if (overlap <= 0.0 || !(g2 > 0.0)) {
-      clear(i, k, was);
+      release(i, k, was);
       return;
     }
     const Vec3 g_lab = w.rotating ? body.rotation * grad : grad;
@@ -245,13 +330,13 @@ struct WallContactSum {
     // The overlap before this step's drift, from the approach speed: exact
     // for a plane at rest, first order in dt for a turning grid wall.
     c.overlap_before = overlap - dt * dot(c.velocity, c.normal);
-    const std::uint32_t bit = std::uint32_t(1) << (k & 31);
-    Vec3 delta_t = (was & bit) ? load3(hist, i * nw + k) : Vec3{0.0, 0.0, 0.0};
+    int j = slot_of(was, k);
+    Vec3 delta_t = j >= 0 ? load3(hist, i * ns + j) : Vec3{0.0, 0.0, 0.0};
     const int material = static_cast<int>(p.spin(i, 3));
     const auto res = laws::contact_response(params(material * nwm + w.material), c, dt, delta_t);
-    store3(hist, i * nw + k, delta_t);
+    if (j < 0) j = claim(i, k);
+    if (j >= 0) store3(hist, i * ns + j, delta_t);
     log_contact(log, i * nw + k, c, res);
-    sum.touched |= bit;
     sum.force += res.force;
     sum.torque += res.torque;
     sum.rolling += res.rolling;
@@ -280,23 +365,22 @@ void compute_wall_forces(const ParticleState<Space>& p, const WallSet<Space>& wa
 
 // Re-orders the wall history with the particles (new index a = old order(a)).
 template <class Space>
-void permute_wall_history(WallContacts<Space>& contacts, int walls, const Kokkos::View<int*, Space>& order) {
-  if (walls == 0) return;
+void permute_wall_history(WallContacts<Space>& contacts, const Kokkos::View<int*, Space>& order) {
+  const int ns = contacts.slot_count;
+  if (ns == 0) return;
   typename WallContacts<Space>::History next("tumble::Walls::history", contacts.history.extent(0));
+  Kokkos::View<Tags*, Space> moved("tumble::Walls::slot_tags", contacts.tags.extent(0));
   const auto old = contacts.history;
+  const auto was = contacts.tags;
   Kokkos::parallel_for(
       "tumble::Walls::permute_history", Kokkos::RangePolicy<Space>(0, static_cast<int>(order.extent(0))),
       KOKKOS_LAMBDA(int a) {
-        for (int k = 0; k < walls; ++k)
-          for (int c = 0; c < 3; ++c) next(a * walls + k, c) = old(order(a) * walls + k, c);
+        for (int j = 0; j < ns; ++j)
+          for (int c = 0; c < 3; ++c) next(a * ns + j, c) = old(order(a) * ns + j, c);
+        moved(a) = was(order(a));
       });
   contacts.history = next;
-  Kokkos::View<std::uint32_t*, Space> moved("tumble::Walls::touched", contacts.touched.extent(0));
-  const auto was = contacts.touched;
-  Kokkos::parallel_for(
-      "tumble::Walls::permute_touched", Kokkos::RangePolicy<Space>(0, static_cast<int>(order.extent(0))),
-      KOKKOS_LAMBDA(int a) { moved(a) = was(order(a)); });
-  contacts.touched = moved;
+  contacts.tags = moved;
 }
 
 }  // namespace tumble

@@ -6,6 +6,11 @@
 
 namespace tumble {
 
+// Tangential-history slots per particle for its wall contacts
+// (walls/wall_forces.hpp): a sphere where three planes meet touches three
+// walls, and a blade may add one.
+constexpr int wall_history_slots = 4;
+
 // box and cylinder: exact solids (walls/solid_walls.hpp), a blade and the
 // shaft of the baffle as walls of their own.
 enum class WallKind : int { plane = 0, grid = 1, box = 2, cylinder = 3 };
