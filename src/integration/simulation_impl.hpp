@@ -440,6 +440,8 @@ ForceProfile Simulation<Space>::profile_forces(int repeats) {
   Kokkos::deep_copy(pair_history, list_.history);
   Kokkos::deep_copy(wall_history, wall_contacts_.history);
   Kokkos::deep_copy(wall_tags, wall_contacts_.tags);
+  unsigned long long wall_lost = 0;  // the repeats below would count a lost contact again
+  Kokkos::deep_copy(wall_lost, wall_contacts_.lost);
   const BodyMotion motion = motion_at(time_);
   Kokkos::fence();
   Kokkos::Timer timer;
@@ -456,6 +458,7 @@ ForceProfile Simulation<Space>::profile_forces(int repeats) {
   Kokkos::deep_copy(list_.history, pair_history);
   Kokkos::deep_copy(wall_contacts_.history, wall_history);
   Kokkos::deep_copy(wall_contacts_.tags, wall_tags);
+  Kokkos::deep_copy(wall_contacts_.lost, wall_lost);
   Kokkos::fence();
   timer.reset();
   for (int r = 0; r < repeats; ++r) rebuild(false);

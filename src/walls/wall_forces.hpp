@@ -34,8 +34,6 @@
 #include <climits>
 #include <cmath>
 #include <cstdint>
-#include <stdexcept>
-#include <string>
 
 #include "laws/hertz_mindlin.hpp"
 #include "particles/particle_state.hpp"
@@ -73,10 +71,9 @@ struct WallContacts {
   // (the particles push back on the walls with the opposite torque).
   Kokkos::View<double*, Space> drive;
 
-  // Sized for n particles and `walls` walls, every slot free.
+  // Sized for n particles and `walls` walls (at most max_walls: the
+  // simulation refuses more), every slot free.
   void allocate(int n, int walls) {
-    if (walls > max_walls)
-      throw std::invalid_argument("walls: " + std::to_string(walls) + " walls, at most " + std::to_string(max_walls));
     slot_count = std::min(walls, slots);
     history = History("tumble::Walls::history", std::max<std::size_t>(1, std::size_t(n) * slot_count));
     tags = Kokkos::View<Tags*, Space>("tumble::Walls::slot_tags", std::max(1, n));
