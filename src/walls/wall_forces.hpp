@@ -1,7 +1,7 @@
 // walls/wall_forces: contacts of every particle with every wall, through the
 // same law as particle-particle (a wall is a body of infinite radius and
 // mass: R* = R_i, m* = m_i). The tangential history lives in a few slots per
-// particle (WallContacts::slots), each tagged with its wall, not in one slot
+// particle (wall_history_slots, walls/wall_spec.hpp), each tagged with its wall, not in one slot
 // per particle and wall: a particle touches one to three of the study's 11
 // walls at a time, and 11 slots of 3 doubles were 264 bytes a particle, the
 // largest item of the GPU's memory after the list (2026-12-17). A wall that
@@ -47,10 +47,11 @@ namespace tumble {
 // every backend's 64-bit atomics take).
 using Tags = unsigned long long;
 
+// The tag of slot j in a particle's word: its wall's index + 1, 0 if free.
+KOKKOS_INLINE_FUNCTION int slot_tag(Tags tags, int j) { return static_cast<int>((tags >> (16 * j)) & 0xFFFF); }
+
 template <class Space>
 struct WallContacts {
-  // History slots per particle (fewer when the case has fewer walls).
-  static constexpr int slots = wall_history_slots;
   // A slot's tag is its wall's index + 1 in 16 bits of the particle's word
   // (0: free), so a case may have this many walls.
   static constexpr int max_walls = 0xFFFF - 1;
@@ -58,7 +59,7 @@ struct WallContacts {
   using History = Kokkos::View<StateReal* [3], Kokkos::LayoutRight, Space>;
   History history;  // [i * slot_count + j]
   Kokkos::View<Tags*, Space> tags;  // per particle, 16 bits per slot
-  int slot_count = 0;                         // min(walls, slots)
+  int slot_count = 0;                         // min(walls, wall_history_slots)
   Kokkos::View<laws::PairParams*, Space> params;  // [particle material * wall materials + wall material]
   int wall_materials = 0;
   Kokkos::View<long long, Space> escape;          // lowest id * walls + wall that escaped; no_escape if none
@@ -74,7 +75,7 @@ struct WallContacts {
   // Sized for n particles and `walls` walls (at most max_walls: the
   // simulation refuses more), every slot free.
   void allocate(int n, int walls) {
-    slot_count = std::min(walls, slots);
+    slot_count = std::min(walls, wall_history_slots);
     history = History("tumble::Walls::history", std::max<std::size_t>(1, std::size_t(n) * slot_count));
     tags = Kokkos::View<Tags*, Space>("tumble::Walls::slot_tags", std::max(1, n));
     drive = Kokkos::View<double*, Space>("tumble::Walls::drive_torque", std::max(1, n));
@@ -108,7 +109,7 @@ struct WallContacts {
     t.values.assign(3 * std::size_t(n) * walls, 0.0);
     for (int i = 0; i < n; ++i)
       for (int j = 0; j < slot_count; ++j) {
-        const int tag = static_cast<int>((g(i) >> (16 * j)) & 0xFFFF);
+        const int tag = slot_tag(g(i), j);
         if (tag == 0) continue;
         for (int c = 0; c < 3; ++c) t.values[3 * (std::size_t(i) * walls + tag - 1) + c] = h(std::size_t(i) * slot_count + j, c);
       }
@@ -124,11 +125,12 @@ struct WallContacts {
     const auto& values = in.real("wall_history", std::size_t(n) * walls, 3).values;
     auto h = Kokkos::create_mirror_view(history);
     auto g = Kokkos::create_mirror_view(tags);
+    Kokkos::deep_copy(g, Tags(0));  // every slot free, as when the file holds none
     unsigned long long dropped = 0;
-    for (int i = 0; i < n; ++i) {
+    for (int i = 0; i < n && !values.empty(); ++i) {
       Tags packed = 0;
       int j = 0;
-      for (int k = 0; k < walls && !values.empty(); ++k) {
+      for (int k = 0; k < walls; ++k) {
         const double* row = values.data() + 3 * (std::size_t(i) * walls + k);
         if (row[0] == 0.0 && row[1] == 0.0 && row[2] == 0.0) continue;
         if (j == slot_count) {
@@ -210,7 +212,7 @@ struct WallContactSum {
   KOKKOS_INLINE_FUNCTION int slot_of(Tags was, int k) const {
     if (was == 0) return -1;  // most particles touch no wall: one test for all their walls
     for (int j = 0; j < ns; ++j)
-      if (((was >> (16 * j)) & 0xFFFF) == Tags(k + 1)) return j;
+      if (slot_tag(was, j) == k + 1) return j;
     return -1;
   }
 
@@ -224,12 +226,14 @@ struct WallContactSum {
 
   // A free slot of particle i for wall k, taken by compare-and-swap, as
   // other lanes may be taking or freeing slots of the same particle; -1
-  // (and one more lost contact) when every slot is taken.
-  KOKKOS_INLINE_FUNCTION int claim(int i, int k) const {
-    Tags now = Kokkos::atomic_fetch_add(&tags(i), Tags(0));
+  // (and one more lost contact) when every slot is taken. Starts from the
+  // tags read before the walls (`was`); a failed swap returns the word as
+  // it is now.
+  KOKKOS_INLINE_FUNCTION int claim(int i, int k, Tags was) const {
+    Tags now = was;
     for (;;) {
       int j = 0;
-      while (j < ns && ((now >> (16 * j)) & 0xFFFF) != 0) ++j;
+      while (j < ns && slot_tag(now, j) != 0) ++j;
       if (j == ns) {
         Kokkos::atomic_increment(&lost());
         return -1;
@@ -331,7 +335,7 @@ struct WallContactSum {
     Vec3 delta_t = j >= 0 ? load3(hist, i * ns + j) : Vec3{0.0, 0.0, 0.0};
     const int material = static_cast<int>(p.spin(i, 3));
     const auto res = laws::contact_response(params(material * nwm + w.material), c, dt, delta_t);
-    if (j < 0) j = claim(i, k);
+    if (j < 0) j = claim(i, k, was);
     if (j >= 0) store3(hist, i * ns + j, delta_t);
     log_contact(log, i * nw + k, c, res);
     sum.force += res.force;

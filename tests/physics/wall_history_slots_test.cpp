@@ -147,6 +147,9 @@ TEMPLATE_LIST_TEST_CASE("a sphere touching more walls than it has history slots 
   REQUIRE(before > 0);
   sim.run_steps(25);
   CHECK(sim.wall_history_lost() - before == 2 * 25);
+  // Still at the centre: opposite faces push and rub equally (the lost
+  // pair alike on the CPU, whose first four faces take the slots); 1 nm is
+  // 1/2000 of the 2 um overlap, far above the rounding of 25 steps.
   const HostParticles p = sim.download();
   for (int k = 0; k < 3; ++k) CHECK(std::fabs(p.x[k]) < 1e-9);
 
