@@ -25,7 +25,8 @@ add_test(NAME analysis_plots COMMAND tumble_tests "*plot is written*" --order le
 set_tests_properties(analysis_plots PROPERTIES ENVIRONMENT "OMP_PROC_BIND=false"
                      SKIP_REGULAR_EXPRESSION "plot test skipped")
 
-# Thread-count independence: the same pour at 1 and 2 OpenMP threads.
+# Thread-count independence: the same pour at 1 to 4 OpenMP threads (more
+# threads than cores is fine: only how the work is split depends on it).
 # (--kokkos-threads became --kokkos-num-threads in Kokkos 3.7.)
 if(Kokkos_VERSION VERSION_LESS 3.7)
   set(threads_flag --kokkos-threads)
@@ -33,7 +34,7 @@ else()
   set(threads_flag --kokkos-num-threads)
 endif()
 if("OPENMP" IN_LIST Kokkos_DEVICES)
-  foreach(n 1 2)
+  foreach(n 1 2 3 4)
     add_test(NAME threads_${n} COMMAND tumble_tests "[threads-run]" ${threads_flag}=${n})
     set_tests_properties(threads_${n} PROPERTIES FIXTURES_SETUP threads_states ENVIRONMENT "OMP_PROC_BIND=false")
   endforeach()

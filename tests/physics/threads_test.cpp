@@ -1,7 +1,9 @@
 // Results do not depend on the number of OpenMP threads. CTest runs the
-// [threads-run] case once with --kokkos-threads=1 and once with 2; each writes
-// the state of a small poured bed after 600 steps; [threads-compare] checks
-// that the deterministic runs agree bitwise and the atomic runs to rounding.
+// [threads-run] case with --kokkos-threads=1, 2, 3 and 4; each writes the
+// state of a small poured bed after 3000 steps (its bottom layers settled:
+// about 230 touching pairs, many of them split between threads);
+// [threads-compare] checks that the deterministic runs agree bitwise and
+// the atomic runs to rounding.
 #include "tumble/source_paths.hpp"
 #include <catch2/catch.hpp>
 #include <cstdio>
@@ -47,22 +49,37 @@ TEST_CASE("state after a short pour, written per thread count", "[threads-run]")
   for (auto mode : {Accumulation::deterministic, Accumulation::atomic}) {
     auto bed = test::poured_box(400, 0.004, 0.03, 3, mode);
     Simulation<Kokkos::OpenMP> sim(bed.model);
-    sim.run_steps(600);
-    write_state(sim.download(), state_file(mode == Accumulation::atomic ? "atomic" : "deterministic", threads));
+    sim.run_steps(3000);
+    const HostParticles h = sim.download();
+    int touching = 0;
+    for (int i = 0; i < h.n; ++i)
+      for (int j = i + 1; j < h.n; ++j) {
+        double d2 = 0;
+        for (int k = 0; k < 3; ++k) d2 += (h.x[3 * i + k] - h.x[3 * j + k]) * (h.x[3 * i + k] - h.x[3 * j + k]);
+        touching += d2 < (h.radius[i] + h.radius[j]) * (h.radius[i] + h.radius[j]);
+      }
+    INFO(touching << " touching pairs");
+    CHECK(touching > 150);  // 226 on the CPUs here
+    write_state(h, state_file(mode == Accumulation::atomic ? "atomic" : "deterministic", threads));
   }
 }
 
-TEST_CASE("results at 1 and 2 OpenMP threads agree: bitwise (deterministic), to rounding (atomic)", "[threads-compare]") {
-  const auto d1 = read_state(state_file("deterministic", 1)), d2 = read_state(state_file("deterministic", 2));
-  REQUIRE(d1.size() == d2.size());
+TEST_CASE("results at 1 to 4 OpenMP threads agree: bitwise (deterministic), to rounding (atomic)", "[threads-compare]") {
+  const auto d1 = read_state(state_file("deterministic", 1));
+  const auto a1 = read_state(state_file("atomic", 1));
   REQUIRE(!d1.empty());
-  for (std::size_t i = 0; i < d1.size(); ++i) REQUIRE(d1[i] == d2[i]);
-  const auto a1 = read_state(state_file("atomic", 1)), a2 = read_state(state_file("atomic", 2));
-  REQUIRE(a1.size() == a2.size());
-  // Rounding differences grow in a granular flow (chaotic); 600 steps keep
-  // them far below the particle size and the velocity scale.
-  double worst = 0;
-  for (std::size_t i = 0; i < a1.size(); ++i) worst = std::max(worst, std::fabs(a1[i] - a2[i]));
-  CHECK(worst < 1e-6);
+  for (int threads = 2; threads <= 4; ++threads) {
+    INFO(threads << " threads against 1");
+    const auto d = read_state(state_file("deterministic", threads));
+    REQUIRE(d1.size() == d.size());
+    for (std::size_t i = 0; i < d1.size(); ++i) REQUIRE(d1[i] == d[i]);
+    const auto a = read_state(state_file("atomic", threads));
+    REQUIRE(a1.size() == a.size());
+    // Rounding differences grow in a granular flow (chaotic); 3000 steps
+    // keep them far below the particle size and the velocity scale.
+    double worst = 0;
+    for (std::size_t i = 0; i < a1.size(); ++i) worst = std::max(worst, std::fabs(a1[i] - a[i]));
+    CHECK(worst < 1e-6);
+  }
 }
 #endif
