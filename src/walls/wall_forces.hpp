@@ -1,17 +1,17 @@
 // walls/wall_forces: contacts of every particle with every wall, through the
 // same law as particle-particle (a wall is a body of infinite radius and
 // mass: R* = R_i, m* = m_i). The tangential history lives in a few slots per
-// particle (wall_history_slots, walls/wall_spec.hpp), each tagged with its wall, not in one slot
-// per particle and wall: a particle touches one to three of the study's 11
-// walls at a time, and 11 slots of 3 doubles were 264 bytes a particle, the
-// largest item of the GPU's memory after the list (2026-12-17). A wall that
-// starts touching claims a free slot (one compare-and-swap on the
-// particle's packed tags, so the GPU lanes that share a particle's walls
-// cannot take the same slot); one that lets go frees it. Which slot a wall
-// gets never enters a force, so the results are bitwise those of one slot
-// per wall, unless a particle touches more walls at once than it has slots:
-// that contact then starts from zero history every step, and is counted
-// (`lost`, reported by the run) rather than silently dropped.
+// particle (wall_history_slots, walls/wall_spec.hpp), each tagged with its
+// wall, not in one slot per particle and wall: a particle touches one to
+// three of the study's 11 walls at a time, and 11 slots of 3 doubles were 264
+// bytes a particle, the largest item of the GPU's memory after the list
+// (2026-12-17). A wall that starts touching claims a free slot (one
+// compare-and-swap on the particle's packed tags, so the GPU lanes that share
+// a particle's walls cannot take the same slot); one that lets go frees it.
+// Which slot a wall gets never enters a force, so the results are bitwise
+// those of one slot per wall, unless a particle touches more walls at once
+// than it has slots: that contact then starts from zero history every step,
+// and is counted (`lost`, reported by the run) rather than silently dropped.
 // `WallContactSum` evaluates the walls of one particle; contacts/pair_forces
 // calls it in the same kernel as the particle's pair contacts (one pass over
 // the particles instead of two), and compute_wall_forces runs it alone.

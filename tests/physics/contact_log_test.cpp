@@ -19,6 +19,7 @@
 
 #include "integration/simulation.hpp"
 #include "support/scenarios.hpp"
+#include "support/touching_pairs.hpp"
 #include "tumble/backend_list.hpp"
 #include "support/precision.hpp"
 
@@ -94,11 +95,7 @@ std::vector<ContactRecord> check_log(const Simulation<Space>& sim) {
     }
   }
   // Every touching pair once.
-  int touching = 0;
-  for (int a = 0; a < h.n; ++a)
-    for (int b = a + 1; b < h.n; ++b)
-      if (norm(at(h.x, index[b]) - at(h.x, index[a])) < 2.0 * r) ++touching;
-  CHECK(pairs == touching);
+  CHECK(pairs == test::touching_pairs(h));
   for (int id = 0; id < h.n; ++id) {
     const int i = index[id];
     // The log is in double, the state's force in the state's precision.

@@ -13,6 +13,7 @@
 
 #include "integration/simulation.hpp"
 #include "support/bed.hpp"
+#include "support/touching_pairs.hpp"
 
 using namespace tumble;
 
@@ -51,15 +52,11 @@ TEST_CASE("state after a short pour, written per thread count", "[threads-run]")
     Simulation<Kokkos::OpenMP> sim(bed.model);
     sim.run_steps(3000);
     const HostParticles h = sim.download();
-    int touching = 0;
-    for (int i = 0; i < h.n; ++i)
-      for (int j = i + 1; j < h.n; ++j) {
-        double d2 = 0;
-        for (int k = 0; k < 3; ++k) d2 += (h.x[3 * i + k] - h.x[3 * j + k]) * (h.x[3 * i + k] - h.x[3 * j + k]);
-        touching += d2 < (h.radius[i] + h.radius[j]) * (h.radius[i] + h.radius[j]);
-      }
+    const int touching = test::touching_pairs(h);
     INFO(touching << " touching pairs");
-    CHECK(touching > 150);  // 226 on the CPUs here
+    // 226 measured here (2026-12-18, both modes); the bound only asks that
+    // the pour has settled into contact, with room for other compilers.
+    CHECK(touching > 150);
     write_state(h, state_file(mode == Accumulation::atomic ? "atomic" : "deterministic", threads));
   }
 }
@@ -76,7 +73,8 @@ TEST_CASE("results at 1 to 4 OpenMP threads agree: bitwise (deterministic), to r
     const auto a = read_state(state_file("atomic", threads));
     REQUIRE(a1.size() == a.size());
     // Rounding differences grow in a granular flow (chaotic); 3000 steps
-    // keep them far below the particle size and the velocity scale.
+    // keep them far below the particle size and the velocity scale
+    // (1.2e-9 at most over 2 to 4 threads here, 2026-12-18).
     double worst = 0;
     for (std::size_t i = 0; i < a1.size(); ++i) worst = std::max(worst, std::fabs(a1[i] - a[i]));
     CHECK(worst < 1e-6);
