@@ -94,8 +94,10 @@ class BlenderRun {
 
   int run() {
     InterruptGuard guard;
-    steps_at_start_ = engine_.step_count();
     if (o_.resume || !o_.settled_from.empty()) continue_from_checkpoint();
+    // After the restore, which sets the step count: summary.json's
+    // this_invocation counts only the steps this process took.
+    steps_at_start_ = engine_.step_count();
     // A run that colours its bed now takes the revolution-0 sample; one
     // resumed while rotating has it in its time series already.
     const bool rotation_begins = phase_ != Phase::rotating;

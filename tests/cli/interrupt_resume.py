@@ -32,6 +32,7 @@ a flipped byte in a dataset of checkpoint.h5 is refused on --resume (exit
 """
 import fcntl
 import glob
+import json
 import resource
 import os
 import shutil
@@ -168,8 +169,18 @@ T.check(wait_for(lambda: rows(run) >= 2, p), "sigint-rotating: two samples writt
 p.send_signal(signal.SIGINT)
 out, err = p.communicate(timeout=120)
 T.check(p.returncode == 3 and "interrupted at" in err, f"sigint-rotating: exit 3 ({p.returncode}), says so")
+with h5py.File(os.path.join(run, "checkpoint.h5"), "r") as f:
+    step_at_interrupt = int(f.attrs["step"])
 resume(run, "sigint-rotating")
 same_as_a(run, "sigint-rotating")
+# summary.json: "steps" is the run's whole count, this_invocation's only
+# what the resumed process stepped (its speed is made from that)
+summary_a, summary = (json.load(open(os.path.join(r, "summary.json"))) for r in (run_a, run))
+T.check(summary["steps"] == summary_a["steps"] and 0 < step_at_interrupt < summary["steps"],
+        f"sigint-rotating: the run's step count as A's ({summary['steps']}, interrupted at {step_at_interrupt})")
+T.check(summary["this_invocation"]["steps"] == summary["steps"] - step_at_interrupt,
+        f"sigint-rotating: this_invocation counts the resumed part's steps ({summary['this_invocation']['steps']}, "
+        f"expected {summary['steps'] - step_at_interrupt})")
 
 # --- a full disk: files may grow to 100 kB only (RLIMIT_FSIZE), so the
 # settled bed cannot be written; the run stops with exit 4 naming the file
