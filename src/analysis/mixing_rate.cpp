@@ -199,7 +199,9 @@ std::string rate_summary(const RateFit& fit) {
   if (!fit.ok) return "n/a (" + fit.message + ")";
   char text[32];
   std::snprintf(text, sizeof text, "%.4g", fit.k);
-  return text;
+  // An ok fit can still carry a note (k held at its bound of 0): a bare "0"
+  // would read as a measured rate of zero.
+  return fit.message.empty() ? std::string(text) : std::string(text) + " (" + fit.message + ")";
 }
 
 }  // namespace tumble::analysis

@@ -103,6 +103,17 @@ TEST_CASE("rate fit reports curves it cannot fit instead of inventing a rate", "
     CHECK(f.k * 0.125 > 10);
     CHECK_THAT(f.message, Catch::Contains("lower bound"));
   }
+  SECTION("a falling index: k held at its bound of 0, and the summary says so") {
+    const RateFit f = fit_mixing_rate({0, 1, 2, 3, 4}, {0.9, 0.85, 0.8, 0.78, 0.75});
+    CHECK(f.ok);
+    CHECK(f.k == 0.0);
+    CHECK_THAT(f.message, Catch::Contains("at its bound"));
+    CHECK(rate_summary(f) == "0 (" + f.message + ")");
+    RateFit rising = f;
+    rising.k = 0.25;
+    rising.message.clear();
+    CHECK(rate_summary(rising) == "0.25");
+  }
   SECTION("inconsistent input throws") {
     CHECK_THROWS_AS(fit_mixing_rate({0, 1}, {0.1}), std::invalid_argument);
     CHECK_THROWS_WITH(fit_mixing_rate({0, -1}, {0.1, 0.2}), Catch::Contains("negative"));
