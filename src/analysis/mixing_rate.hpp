@@ -39,8 +39,8 @@ RateFit fit_mixing_rate(const std::vector<double>& revolutions, const std::vecto
 // The model at N for a fit (also for ones that are not ok).
 double mixing_model(const RateFit& fit, double revolutions);
 
-// "0.1234" for a fit that is ok ("0 (<note>)" when it carries a note),
-// else "n/a (<why>)", for summaries.
+// "0.1234" for a fit that is ok, followed by " (<note>)" when it carries
+// one (k held at its bound), else "n/a (<why>)", for summaries.
 std::string rate_summary(const RateFit& fit);
 
 struct IndexRates {

@@ -25,11 +25,12 @@ times):
                          file; --resume then starts the run again in place
 
 Also: after the Ctrl-C case's --resume, summary.json's this_invocation
-counts only the steps the resumed process took; a stale NAME.tmp-PID file of a killed run is removed on --resume; a
-second process on a run directory that one holds is refused (exit 2,
-"another tumble process"); --from-settled refuses a rotating checkpoint;
-a flipped byte in a dataset of checkpoint.h5 is refused on --resume (exit
-2, the file named), not run and not reported as an internal error.
+counts only the steps the resumed process took; a stale NAME.tmp-PID file
+of a killed run is removed on --resume; a second process on a run
+directory that one holds is refused (exit 2, "another tumble process");
+--from-settled refuses a rotating checkpoint; a flipped byte in a dataset
+of checkpoint.h5 is refused on --resume (exit 2, the file named), not run
+and not reported as an internal error.
 """
 import fcntl
 import glob
