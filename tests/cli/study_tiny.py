@@ -29,6 +29,10 @@
    --set, which writes sweep.json, so that `tumble sweep --collect DIR`
    alone then works); --collect with another sweep's --vary, or a case
    without --vary, is refused with exit 2.
+4c. `--jobs openmp:1 --points axial-blades/baffle.blade_length_0.12` in a
+   fresh folder: exit 0, that point alone ran (its DONE) and its group's
+   summary has it; a --points pattern naming no point, or --points without
+   --jobs, is refused with exit 2.
 5. A definition with an unknown key is refused with exit 2 naming the key.
 6. The dispersion fit (run-study's fit_dispersion, the report's dispersion.csv):
    the step's variance F is 1 at tau = 0 and matches its one-mode limit
@@ -189,6 +193,20 @@ p = run([ctx.tumble, "sweep", T.TINY_BLENDER, "--vary", "fill.seed=1", "--collec
 T.check(p.returncode == 2 and "defines another sweep" in p.stderr, "tumble sweep --collect with another sweep refused")
 p = run([ctx.tumble, "sweep", T.TINY_BLENDER, "--collect", group3])
 T.check(p.returncode == 2 and "--vary together" in p.stderr, "tumble sweep --collect with a case but no --vary refused")
+
+# 4c. --points: only the points named run, in a fresh study folder
+out4 = ctx.path("study-points")
+one = "axial-blades/baffle.blade_length_0.12"
+p = run([a if a != out else out4 for a in base] + ["--jobs", "openmp:1", "--points", one])
+T.check(p.returncode == 0, f"--points {one}: exit code {p.returncode}")
+ran = sorted(os.path.relpath(os.path.dirname(os.path.join(r, "DONE")), out4)
+             for r, _, files in os.walk(out4) if "DONE" in files)
+T.check(ran == [one], f"--points: only the point named ran ({ran})")
+T.check(len(rows_of(os.path.join(out4, "axial-blades", "summary.csv"))) == 1, "--points: its group's summary has it")
+p = run([a if a != out else out4 for a in base] + ["--jobs", "openmp:1", "--points", "axial-blades/no_such_point"])
+T.check(p.returncode == 2 and "no_such_point" in p.stderr, f"--points naming no point refused: {p.stderr.strip()[-160:]}")
+p = run([a if a != out else out4 for a in base] + ["--points", one])
+T.check(p.returncode == 2 and "--jobs" in p.stderr, "--points without --jobs refused")
 
 os.remove(os.path.join(kept, runs[1]["run_dir"], "rates.csv"))
 p = run([a if a != out else ctx.path("study-bad") for a in base] + ["--restore", kept])
