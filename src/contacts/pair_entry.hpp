@@ -98,6 +98,28 @@ Kokkos::TeamPolicy<Space> lane_policy(int n, int lanes) {
   return Kokkos::TeamPolicy<Space>((n + team - 1) / team, team, lanes);
 }
 
+// The range policy of the kernels that run one CPU thread per particle
+// over its list row: handed out in chunks of 512 particles as threads come
+// free, not split into one fixed block per thread. Rows differ in cost (a
+// row's touching pairs and walls; the Morton order keeps a bed's floor layer
+// and its free surface in different parts of the index range), and with a
+// fixed split one of two threads waited: perf on bench_bed (1e5 beads, 2
+// threads) showed 12 % of the run spinning in libgomp. Dynamic chunks of
+// 512: 1.49-1.51e7 -> 1.62-1.66e7 particle-steps/s deterministic, 1.36e7
+// -> 1.53e7 atomic (3 runs each, 2026-12-22, benchmarks/RESULTS.md); chunks
+// of 128 and 2048 gained less. Which thread takes a row never enters a sum,
+// so results are bitwise unchanged. A GPU keeps the plain range policy (not
+// measured there with chunks).
+template <class Space>
+using RowPolicy = std::conditional_t<std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value,
+                                     Kokkos::RangePolicy<Space, Kokkos::Schedule<Kokkos::Dynamic>>,
+                                     Kokkos::RangePolicy<Space>>;
+template <class Space>
+RowPolicy<Space> row_policy(int n) {
+  constexpr bool host = std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value;
+  return host ? RowPolicy<Space>(0, n, Kokkos::ChunkSize(512)) : RowPolicy<Space>(0, n);
+}
+
 // The sum of a particle's pair contacts; a reduction value across vector
 // lanes (Kokkos joins it with += and starts it default-constructed).
 struct PairTotal {

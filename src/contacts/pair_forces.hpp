@@ -25,7 +25,7 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
                                   const WallContactSum<Space>& walls_of, Vec3 gravity, double dt, const Log& log) {
   const PairEntries<Space> e = entries;  // captured by value (CUDA lambdas)
   Kokkos::parallel_for(
-      "tumble::Contacts::forces", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
+      "tumble::Contacts::forces", row_policy<Space>(p.n), KOKKOS_LAMBDA(int i) {
         if (e.stale() != 0) return;
         const PartnerRecord self = load_partner(p, i);
         Vec3 f = (1.0 / self.inv_mass) * gravity;
@@ -99,7 +99,7 @@ void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Spac
         store_total(p, i, (1.0 / p.vel(i, 3)) * gravity, Vec3{0.0, 0.0, 0.0}, 0.0, walls_of);
       });
   Kokkos::parallel_for(
-      "tumble::Contacts::forces_atomic", Kokkos::RangePolicy<Space>(0, p.n), KOKKOS_LAMBDA(int i) {
+      "tumble::Contacts::forces_atomic", row_policy<Space>(p.n), KOKKOS_LAMBDA(int i) {
         if (e.stale() != 0) return;
         const PartnerRecord self = load_partner(p, i);
         Vec3 f{0.0, 0.0, 0.0}, t{0.0, 0.0, 0.0};

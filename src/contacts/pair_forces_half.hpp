@@ -65,13 +65,13 @@ void contact_forces_half(const ParticleState<Space>& p, const PairEntries<Space>
   if (e.lanes <= 1) {
     // One thread per particle (the CPU backends).
     Kokkos::parallel_for(
-        "tumble::Contacts::pair_results", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
+        "tumble::Contacts::pair_results", row_policy<Space>(n), KOKKOS_LAMBDA(int i) {
           if (e.stale() != 0) return;
           const PartnerRecord self = load_partner(p, i);
           for (int k = e.off(i); k < e.off(i + 1); ++k) pair_result(p, e, log, self, k, dt);
         });
     Kokkos::parallel_for(
-        "tumble::Contacts::gather", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
+        "tumble::Contacts::gather", row_policy<Space>(n), KOKKOS_LAMBDA(int i) {
           if (e.stale() != 0) return;
           PairTotal sum;
           for (int k = e.off(i); k < e.off(i + 1); ++k) add_share(e.results, k, 1.0, sum);
