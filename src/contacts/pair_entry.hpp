@@ -101,12 +101,12 @@ Kokkos::TeamPolicy<Space> lane_policy(int n, int lanes) {
 // The range policy of the kernels that run one CPU thread per particle
 // over its list row: handed out in chunks of 512 particles as threads come
 // free, not split into one fixed block per thread. Rows differ in cost (a
-// row's touching pairs and walls; the Morton order keeps a bed's floor layer
-// and its free surface in different parts of the index range), and with a
+// row's touching pairs and walls vary across a bed, and the Morton order
+// keeps each region of the bed together in the index range), and with a
 // fixed split one of two threads waited: perf on bench_bed (1e5 beads, 2
 // threads) showed 12 % of the run spinning in libgomp. Dynamic chunks of
 // 512: 1.49-1.51e7 -> 1.62-1.66e7 particle-steps/s deterministic, 1.36e7
-// -> 1.53e7 atomic (3 runs each, 2026-12-22, benchmarks/RESULTS.md); chunks
+// -> 1.53e7 atomic (3 to 5 runs each, 2026-12-22, benchmarks/RESULTS.md); chunks
 // of 128 and 2048 gained less. Which thread takes a row never enters a sum,
 // so results are bitwise unchanged. A GPU keeps the plain range policy (not
 // measured there with chunks).
