@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "contacts/contact_log.hpp"
+#include "core/backend.hpp"
 #include "contacts/neighbour_list.hpp"
 #include "laws/hertz_mindlin.hpp"
 #include "particles/particle_state.hpp"
@@ -93,8 +94,7 @@ struct PairEntries {
 // block; a CPU team is one thread (its lanes run in order).
 template <class Space>
 Kokkos::TeamPolicy<Space> lane_policy(int n, int lanes) {
-  constexpr bool host = std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value;
-  const int team = host ? 1 : std::max(1, 128 / lanes);
+  const int team = runs_on_host<Space> ? 1 : std::max(1, 128 / lanes);
   return Kokkos::TeamPolicy<Space>((n + team - 1) / team, team, lanes);
 }
 
@@ -111,13 +111,11 @@ Kokkos::TeamPolicy<Space> lane_policy(int n, int lanes) {
 // so results are bitwise unchanged. A GPU keeps the plain range policy (not
 // measured there with chunks).
 template <class Space>
-using RowPolicy = std::conditional_t<std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value,
-                                     Kokkos::RangePolicy<Space, Kokkos::Schedule<Kokkos::Dynamic>>,
+using RowPolicy = std::conditional_t<runs_on_host<Space>, Kokkos::RangePolicy<Space, Kokkos::Schedule<Kokkos::Dynamic>>,
                                      Kokkos::RangePolicy<Space>>;
 template <class Space>
 RowPolicy<Space> row_policy(int n) {
-  constexpr bool host = std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value;
-  return host ? RowPolicy<Space>(0, n, Kokkos::ChunkSize(512)) : RowPolicy<Space>(0, n);
+  return runs_on_host<Space> ? RowPolicy<Space>(0, n, Kokkos::ChunkSize(512)) : RowPolicy<Space>(0, n);
 }
 
 // The sum of a particle's pair contacts; a reduction value across vector

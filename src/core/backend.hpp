@@ -4,6 +4,7 @@
 #pragma once
 #include <string>
 #include <tuple>
+#include <type_traits>
 #include <utility>
 
 #include "core/error.hpp"
@@ -20,6 +21,11 @@ template <> inline const char* backend_name<Kokkos::OpenMP>() { return "openmp";
 #ifdef KOKKOS_ENABLE_CUDA
 template <> inline const char* backend_name<Kokkos::Cuda>() { return "cuda"; }
 #endif
+
+// Whether Space runs on the host (Serial, OpenMP) rather than a GPU: the
+// kernels' policies and the list layout differ between the two.
+template <class Space>
+inline constexpr bool runs_on_host = std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value;
 
 // Name of the default backend: the first (fastest) enabled one.
 inline std::string default_backend() { return enabled_backend_names[0]; }

@@ -9,6 +9,7 @@
 #include <type_traits>
 #include <utility>
 
+#include "core/backend.hpp"
 #include "core/error.hpp"
 #include "integration/simulation.hpp"
 #include "contacts/cell_order.hpp"
@@ -148,7 +149,7 @@ template <class Space>
 Simulation<Space>::Simulation(const Model& model) : model_(model) {
   const int n = static_cast<int>(model.particles.size());
   if (model.dt <= 0.0) throw InputError("simulation: time step must be > 0");
-  constexpr bool host = std::is_same<typename Space::memory_space, Kokkos::HostSpace>::value;
+  constexpr bool host = runs_on_host<Space>;
   pair_lanes_ = host ? 1 : 4;
   // The list layout (model/accumulation.hpp): "auto" is the half list on
   // the CPU backends and the full list on a GPU.
