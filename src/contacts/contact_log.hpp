@@ -63,7 +63,9 @@ KOKKOS_INLINE_FUNCTION void log_no_contact(const Log& log, int row) {
 // The pair kernels without a log: a type of its own, so that the kernels of
 // a run that keeps none (every blender run) are compiled without the log's
 // stores (measured: with them inline the CPU pair kernel was 10 % slower
-// although they never ran; benchmarks/RESULTS.md).
+// although they never ran; benchmarks/RESULTS.md). The CPU backends only:
+// a GPU runs the logged kernel with an empty log (contacts/pair_forces.hpp
+// says why).
 struct NoContactLog {};
 KOKKOS_INLINE_FUNCTION void log_contact(const NoContactLog&, int, const laws::ContactGeometry&,
                                         const laws::ContactResponse&) {}

@@ -5,7 +5,7 @@
 // geometry.
 //
 // Deterministic mode over a full list: one kernel, one thread per particle
-// (or its lanes on a GPU), pairs then walls, each particle summing only its
+// (or, set for tuning, its lanes on a GPU), pairs then walls, each particle summing only its
 // own contacts in list order (bitwise independent of the thread count).
 // Over a half list: contacts/pair_forces_half.hpp. Atomic mode (always a
 // half list): the walls and gravity first, then each pair evaluated once
@@ -19,7 +19,7 @@
 namespace tumble {
 
 // Deterministic mode: one kernel; each particle sums its own pairs in row
-// order, then its walls. One thread per particle (the CPU backends).
+// order, then its walls. One thread per particle (every backend's default).
 template <class Space, class Log>
 void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntries<Space>& entries,
                                   const WallContactSum<Space>& walls_of, Vec3 gravity, double dt, const Log& log) {
@@ -47,12 +47,16 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
 // Deterministic mode on a GPU: a particle's list row is shared by
 // `entries.lanes` vector lanes (entry k to lane k mod lanes), and the lanes'
 // sums are joined by a fixed shuffle tree, so the result is still
-// independent of scheduling. Why: the study's 1.2e5 particles give one
+// independent of scheduling. The idea: the study's 1.2e5 particles give one
 // thread per particle only about a tenth of the threads an H100 can keep in
 // flight, and each thread walks its 10-20 entries one dependent load after
 // another. The summation order differs from the one-thread kernel's, so
 // CUDA and CPU results differ in the last bits (as they already do through
-// fused multiply-adds).
+// fused multiply-adds). Not the default: on an H100 the study case ran at
+// 4.52e8 particle-steps/s with 4 lanes and 6.80e8 with one thread per
+// particle (2026-12-22, benchmarks/RESULTS.md): the team kernel holds 128
+// registers a thread at a quarter occupancy, and a lane's two or three
+// entries do not hide its latency. Kept for tuning (TUMBLE_PAIR_LANES).
 template <class Space, class Log>
 void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const PairEntries<Space>& entries,
                                         const WallContactSum<Space>& walls_of, Vec3 gravity, double dt, const Log& log) {
@@ -146,7 +150,13 @@ void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<S
                                    list.history,      table.params,         table.materials,
                                    lanes,             list.partner_offsets, list.partner_entries,
                                    list.results};
-  // The logged kernels only where a log is kept (contacts/contact_log.hpp).
+  // On the CPU backends the logged kernels only where a log is kept
+  // (contacts/contact_log.hpp). On a GPU always the logged kernel, with an
+  // empty log when none is kept: there the two instantiations' arithmetic
+  // differed in the last bits (nvcc may contract multiply-adds differently
+  // in each), so keeping the log changed the run (contact_log_test failed
+  // on an H100, 2026-12-22); one kernel for both keeps the promise that the
+  // log changes nothing. Measured cost: benchmarks/RESULTS.md, 2026-12-22.
   auto evaluate = [&](const auto& pair_log) {
     if (mode == Accumulation::deterministic && list.half)
       contact_forces_half(p, entries, walls_of, gravity, dt, pair_log);
@@ -157,10 +167,14 @@ void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<S
     else
       contact_forces_atomic(p, entries, walls_of, gravity, dt, pair_log);
   };
-  if (log.pairs.extent(0) > 0)
+  if constexpr (runs_on_host<Space>) {
+    if (log.pairs.extent(0) > 0)
+      evaluate(log.pairs);
+    else
+      evaluate(NoContactLog{});
+  } else {
     evaluate(log.pairs);
-  else
-    evaluate(NoContactLog{});
+  }
 }
 
 }  // namespace tumble

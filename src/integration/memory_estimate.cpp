@@ -30,7 +30,7 @@ std::string gib(double bytes) {
 
 }  // namespace
 
-DeviceMemoryEstimate estimate_device_memory(const Model& model) {
+DeviceMemoryEstimate estimate_device_memory(const Model& model, bool host) {
   const double n = static_cast<double>(model.particles.size());
   const double walls = static_cast<double>(model.walls.size());
   // Four records of 4 numbers, torque, 1/I, species, id; the re-ordering's
@@ -44,19 +44,21 @@ DeviceMemoryEstimate estimate_device_memory(const Model& model) {
   // half list's entry also 64 bytes of results and its place in the
   // transposed index. Per pair with a history (touching), the rebuild's
   // kept history and partner id. The half list stores half the candidates
-  // and contacts; the atomic mode always uses it. The deterministic mode's
-  // layout may depend on the backend ("auto"): the larger is taken.
+  // and contacts; the atomic mode always uses it. (Taking the larger of the
+  // two layouts whatever the backend left the bound 2.57 times what the
+  // GPU's full list held in memory_estimate_test's tote, over its 2.5.)
   const bool atomic = model.accumulation == Accumulation::atomic;
   const double entry = 4.0 + 3 * real, kept = 3 * real + 8.0;
-  const double full_list = atomic ? 0.0 : candidates_per_particle * entry + contacts_per_particle * kept;
-  const double half_list =
-      0.5 * (candidates_per_particle * (entry + (atomic ? 0.0 : 8 * real + 4.0)) + contacts_per_particle * kept);
+  const double list =
+      uses_half_list(model.accumulation, model.pair_list, host)
+          ? 0.5 * (candidates_per_particle * (entry + (atomic ? 0.0 : 8 * real + 4.0)) + contacts_per_particle * kept)
+          : candidates_per_particle * entry + contacts_per_particle * kept;
   // Offsets, counts, kept offsets, row of id, transposed offsets; build positions.
   const double rows = 5 * 4.0 + 24.0;
   // History slots (walls/wall_forces.hpp), their tags and the drive torque.
   const double wall_history = std::min(walls, double(wall_history_slots)) * 3 * real + 8.0 + 8.0;
   DeviceMemoryEstimate e;
-  e.particle_bytes = n * (state + spare * std::max(full_list, half_list) + rows + wall_history) +
+  e.particle_bytes = n * (state + spare * list + rows + wall_history) +
                      4096 * 4.0;
   for (const WallInput& w : model.walls) {
     // A band block holds the 5^3 nodes of 4^3 cells at 16 bytes a node, and
@@ -69,7 +71,7 @@ DeviceMemoryEstimate estimate_device_memory(const Model& model) {
 
 void require_device_memory(const Model& model, const std::string& device, double free_bytes) {
   if (free_bytes <= 0) return;
-  const DeviceMemoryEstimate e = estimate_device_memory(model);
+  const DeviceMemoryEstimate e = estimate_device_memory(model, false);  // only a GPU's memory is checked here
   if (e.total() <= 0.9 * free_bytes) return;
   throw InputError(device + " has " + gib(free_bytes) + " free, the case needs about " + gib(e.total()) + " (" +
                    std::to_string(model.particles.size()) + " particles: " + gib(e.particle_bytes) +

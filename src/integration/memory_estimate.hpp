@@ -19,11 +19,13 @@ struct DeviceMemoryEstimate {
 // The bound assumes at most 14 neighbour-list candidates per particle (a
 // dense packing with the default skin of 0.2 diameters has 8 to 10;
 // benchmarks/RESULTS.md), the list's 20 % spare and its rebuild buffers,
-// and for each grid wall every block of its band kept.
-DeviceMemoryEstimate estimate_device_memory(const Model& model);
+// and for each grid wall every block of its band kept; the list layout is
+// the one the model gets on a host backend (`host`) or a GPU
+// (model/accumulation.hpp).
+DeviceMemoryEstimate estimate_device_memory(const Model& model, bool host);
 
 // Throws InputError "<device> has X GiB free, the case needs about Y GiB
-// (...)" when the estimate exceeds 90 % of `free_bytes`; nothing is checked
+// (...)" when the GPU estimate exceeds 90 % of `free_bytes`; nothing is checked
 // when `free_bytes` is 0 (unknown: the host backends, whose memory is
 // checked where the particles are made).
 void require_device_memory(const Model& model, const std::string& device, double free_bytes);

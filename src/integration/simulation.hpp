@@ -42,9 +42,9 @@ class Simulation {
   // bitwise the same run; only the speed differs.
   void set_max_launch_batch(int steps) { max_launch_batch_ = std::max(1, steps); }
   // Vector lanes that share a particle's list row in the deterministic
-  // contact kernel (contacts/pair_forces.hpp): 1 on the CPU backends, 4 on
-  // a GPU by default (make_engine takes TUMBLE_PAIR_LANES from the
-  // environment); valid_pair_lanes says which counts are allowed.
+  // contact kernel (contacts/pair_forces.hpp): 1 by default on every
+  // backend (make_engine takes TUMBLE_PAIR_LANES from the environment, a
+  // tuning knob for a GPU); valid_pair_lanes says which counts are allowed.
   void set_pair_lanes(int lanes);
   int pair_lanes() const { return pair_lanes_; }
   double time() const { return time_; }

@@ -150,11 +150,17 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
   const int n = static_cast<int>(model.particles.size());
   if (model.dt <= 0.0) throw InputError("simulation: time step must be > 0");
   constexpr bool host = runs_on_host<Space>;
-  pair_lanes_ = host ? 1 : 4;
+  // One thread per particle on every backend. The GPU's shared rows (4
+  // lanes, the default from 2026-12-15) were measured slower on the study
+  // case on an H100 (2026-12-22: 6.80e8 particle-steps/s at 1 lane, 4.81e8
+  // at 2, 4.52e8 at 4, 3.86e8 at 8; benchmarks/RESULTS.md): the team kernel
+  // holds 128 registers a thread at 25 % occupancy, and a lane's few
+  // entries do not hide its latency. TUMBLE_PAIR_LANES still selects them.
+  pair_lanes_ = 1;
   // The list layout (model/accumulation.hpp): "auto" is the half list on
   // the CPU backends and the full list on a GPU.
   const bool deterministic = model.accumulation == Accumulation::deterministic;
-  list_.half = !deterministic || model.pair_list == PairList::half || (model.pair_list == PairList::automatic && host);
+  list_.half = uses_half_list(model.accumulation, model.pair_list, host);
   list_.transposed = list_.half && deterministic;
   const double r_max = upload_particles();
   list_.skin = model.skin > 0.0 ? model.skin : 0.4 * r_max;  // 0.2 diameters: measured best of 0.1, 0.2, 0.3 d

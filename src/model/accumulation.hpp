@@ -17,4 +17,11 @@
 namespace tumble {
 enum class Accumulation { deterministic, atomic };
 enum class PairList { automatic, half, full };
+
+// Whether a simulation sums over the half list: the rule above, on a host
+// backend (`host`) or a GPU. One rule for the Simulation and the memory
+// bound (integration/memory_estimate).
+inline bool uses_half_list(Accumulation mode, PairList list, bool host) {
+  return mode == Accumulation::atomic || list == PairList::half || (list == PairList::automatic && host);
+}
 }  // namespace tumble
