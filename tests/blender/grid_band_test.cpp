@@ -1,6 +1,10 @@
 // The narrow band (walls/grid_band.hpp), the device's copy of a wall grid:
-//  - on every backend, wherever it keeps a block its sample is bitwise the
-//    sample of the full float grid (same nodes, weights and order);
+//  - wherever it keeps a block its sample is the sample of the full float
+//    grid (same nodes, weights and order): bitwise on the host backends; on
+//    a GPU, whose compiler contracts multiply-adds its own way, to the
+//    margins of grid_device_test (1e-14 m, 1e-12), far below what a wrong
+//    node or weight would change (an H100 differed in the last bits,
+//    2026-12-22);
 //  - a block marked far has every float node, hence every sample, above the
 //    band width; one marked solid has every sample below zero;
 //  - for the 2 mm test tote and a 2 mm band it keeps a small part of the
@@ -8,9 +12,11 @@
 //  - sizes that do not match the shape are refused.
 #include <catch2/catch.hpp>
 
+#include <cmath>
 #include <cstring>
 #include <random>
 
+#include "core/backend.hpp"
 #include "core/error.hpp"
 #include "geometry/grid_sampling.hpp"
 #include "support/tote_grid.hpp"
@@ -24,6 +30,13 @@ namespace {
 constexpr double band_width = 0.002;
 
 bool same_bits(double a, double b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// The band's sample against the full grid's, computed on the host: bitwise
+// where the band was read on the host too, else within `margin`.
+template <class Space>
+bool same_sample(double band, double full, double margin) {
+  return runs_on_host<Space> ? same_bits(band, full) : std::abs(band - full) <= margin;
+}
 
 // Points spread over the whole node box and a little beyond it.
 std::vector<Vec3> points_in_box(const geometry::GridShape& g, int count) {
@@ -79,7 +92,7 @@ std::vector<BandRead> read_band_on_device(const geometry::GridShape& g, const Gr
 
 }  // namespace
 
-TEMPLATE_LIST_TEST_CASE("the narrow band reads bitwise as the full float grid, and its marks are right", "[blender]",
+TEMPLATE_LIST_TEST_CASE("the narrow band reads as the full float grid (bitwise on the host), and its marks are right", "[blender]",
                         tumble::EnabledBackends) {
   const WallInput& w = test::tote_grid_wall();
   const geometry::GridShape& g = w.spec.grid;
@@ -103,10 +116,11 @@ TEMPLATE_LIST_TEST_CASE("the narrow band reads bitwise as the full float grid, a
       CHECK(full.phi < 0.0);
     } else {
       ++kept;
-      CHECK(same_bits(r.s.phi, full.phi));
-      CHECK(same_bits(r.s.gradient.x, full.gradient.x));
-      CHECK(same_bits(r.s.gradient.y, full.gradient.y));
-      CHECK(same_bits(r.s.gradient.z, full.gradient.z));
+      INFO("band phi " << r.s.phi << ", full " << full.phi);
+      CHECK(same_sample<TestType>(r.s.phi, full.phi, 1e-14));
+      CHECK(same_sample<TestType>(r.s.gradient.x, full.gradient.x, 1e-12));
+      CHECK(same_sample<TestType>(r.s.gradient.y, full.gradient.y, 1e-12));
+      CHECK(same_sample<TestType>(r.s.gradient.z, full.gradient.z, 1e-12));
       CHECK(r.s.inside);
     }
   }
