@@ -115,6 +115,10 @@ class Simulation {
   PhaseTimes phase_times_;
   bool timing_ = false;
   int max_launch_batch_ = 16;
+  // One thread per particle on every backend: the GPU's shared rows (4
+  // lanes, the default from 2026-12-15) ran the study case at 4.52e8
+  // particle-steps/s on an H100 against 6.80e8 at 1 lane (2026-12-22,
+  // benchmarks/RESULTS.md). TUMBLE_PAIR_LANES still selects them.
   int pair_lanes_ = 1;
   long steps_since_build_ = 0;  // steps run on the current list
   long last_list_steps_ = 0;    // steps the previous list lasted

@@ -150,13 +150,6 @@ Simulation<Space>::Simulation(const Model& model) : model_(model) {
   const int n = static_cast<int>(model.particles.size());
   if (model.dt <= 0.0) throw InputError("simulation: time step must be > 0");
   constexpr bool host = runs_on_host<Space>;
-  // One thread per particle on every backend. The GPU's shared rows (4
-  // lanes, the default from 2026-12-15) were measured slower on the study
-  // case on an H100 (2026-12-22: 6.80e8 particle-steps/s at 1 lane, 4.81e8
-  // at 2, 4.52e8 at 4, 3.86e8 at 8; benchmarks/RESULTS.md): the team kernel
-  // holds 128 registers a thread at 25 % occupancy, and a lane's few
-  // entries do not hide its latency. TUMBLE_PAIR_LANES still selects them.
-  pair_lanes_ = 1;
   // The list layout (model/accumulation.hpp): "auto" is the half list on
   // the CPU backends and the full list on a GPU.
   const bool deterministic = model.accumulation == Accumulation::deterministic;
