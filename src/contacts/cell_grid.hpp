@@ -10,6 +10,8 @@
 #include <stdexcept>
 #include <string>
 
+#include "contacts/box_bounds.hpp"
+#include "core/device_fill.hpp"
 #include "particles/particle_state.hpp"
 
 namespace tumble {
@@ -60,21 +62,9 @@ class CellGrid {
   void bin(const ParticleState<Space>& p, double cell_size) {
     const int n = p.n;
     const auto x = p.pos;
-    // One min-max reduction per axis (each one waits for the device).
-    double lo[3], hi[3];
-    for (int k = 0; k < 3; ++k) {
-      Kokkos::MinMaxScalar<double> range;
-      Kokkos::parallel_reduce(
-          "tumble::CellGrid::bounds", Kokkos::RangePolicy<Space>(0, n),
-          KOKKOS_LAMBDA(int i, Kokkos::MinMaxScalar<double>& m) {
-            const double u = x(i, k);
-            if (u < m.min_val) m.min_val = u;
-            if (u > m.max_val) m.max_val = u;
-          },
-          Kokkos::MinMax<double>(range));
-      lo[k] = range.min_val;
-      hi[k] = range.max_val;
-    }
+    const Box box = particle_box<Space>(x, n);  // the one wait for the device in a binning
+    const double* lo = box.lo;
+    const double* hi = box.hi;
     double size = cell_size;
     // A grid much larger than the particle count means particles far apart
     // (a few escaping); grow the cells rather than the memory.
@@ -98,7 +88,7 @@ class CellGrid {
     if (static_cast<int>(cell_start.extent(0)) < nc + 1) cell_start = Ints("tumble::CellGrid::cell_start", nc + 1);
     if (static_cast<int>(counts_.extent(0)) < nc) counts_ = Ints("tumble::CellGrid::counts", nc);
     const Ints counts = counts_;
-    Kokkos::deep_copy(Kokkos::subview(counts, Kokkos::make_pair(0, nc)), 0);
+    fill_rows(counts, nc, 0);
 
     const CellGridShape s = shape;
     const auto cell_of_ = cell_of;
@@ -121,7 +111,7 @@ class CellGrid {
           partial += counts(c);
           if (final && c == nc - 1) start(nc) = partial;
         });
-    Kokkos::deep_copy(Kokkos::subview(counts, Kokkos::make_pair(0, nc)), 0);
+    fill_rows(counts, nc, 0);
     const auto members = cell_particles;
     Kokkos::parallel_for(
         "tumble::CellGrid::fill", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {

@@ -33,6 +33,7 @@
 #include "contacts/saved_list.hpp"
 #include "model/accumulation.hpp"
 #include "contacts/cell_grid.hpp"
+#include "core/device_fill.hpp"
 #include "particles/particle_state.hpp"
 #include "particles/state_arrays.hpp"
 
@@ -280,14 +281,14 @@ class NeighbourList {
     const Ints counts = row_counts(n);
     const auto off = offsets;
     const auto part = partners;
-    Kokkos::deep_copy(counts, 0);
+    fill_rows(counts, n, 0);
     Kokkos::parallel_for(
         "tumble::NeighbourList::count_partners", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
           for (int e = off(i); e < off(i + 1); ++e) Kokkos::atomic_add(&counts(part(e)), 1);
         });
     const auto poff = partner_offsets;
     prefix_sum(counts, poff, n);
-    Kokkos::deep_copy(counts, 0);
+    fill_rows(counts, n, 0);
     const auto pent = partner_entries;
     Kokkos::parallel_for(
         "tumble::NeighbourList::fill_partners", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
@@ -329,7 +330,7 @@ class NeighbourList {
         "tumble::NeighbourList::mark_built", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
           for (int k = 0; k < 3; ++k) x0(i, k) = pos(i, k);
         });
-    Kokkos::deep_copy(stale, 0);
+    fill_scalar(stale, 0);  // queued: no wait for the device (core/device_fill.hpp)
     ++builds;
   }
 

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "contacts/cell_grid.hpp"
+#include "contacts/cell_order.hpp"
 #include "contacts/contact_log.hpp"
 #include "contacts/neighbour_list.hpp"
 #include "contacts/pair_forces.hpp"
@@ -105,6 +106,8 @@ class Simulation {
   Model model_;
   ParticleState<Space> p_;
   Kokkos::View<int*, Space> order_;      // re-ordering permutation
+  CellOrder<Space> cell_order_;          // its scratch (contacts/cell_order)
+  PermuteScratch<Space> permute_scratch_;  // the scratch that re-orders the arrays in place
   CellGrid<Space> grid_;
   NeighbourList<Space> list_;
   PairTable<Space> pairs_;

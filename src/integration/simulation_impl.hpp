@@ -199,9 +199,9 @@ void Simulation<Space>::rebuild(bool reorder) {
   if (reorder) {
     // Neighbours in space become neighbours in memory (contacts/cell_order).
     if (static_cast<int>(order_.extent(0)) != p_.n) order_ = Kokkos::View<int*, Space>("tumble::particles::order", p_.n);
-    spatial_order(grid_, p_.n, order_);
-    permute_particles(p_, order_);
-    permute_wall_history(wall_contacts_, order_);
+    cell_order_(grid_, order_);
+    permute_particles(p_, order_, permute_scratch_);
+    permute_wall_history(wall_contacts_, order_, permute_scratch_);
     grid_.bin(p_, cell_size_);
     ++counters_.reorders;
   }
@@ -589,7 +589,8 @@ std::size_t Simulation<Space>::wall_grid_bytes() const {
 template <class Space>
 std::size_t Simulation<Space>::device_bytes() const {
   return p_.bytes() + list_.bytes() + wall_grid_bytes() + wall_contacts_.bytes() +
-         (grid_.cell_start.extent(0) + 2 * grid_.cell_of.extent(0)) * sizeof(int);
+         (grid_.cell_start.extent(0) + 2 * grid_.cell_of.extent(0) + order_.extent(0)) * sizeof(int) +
+         cell_order_.bytes() + permute_scratch_.span() * sizeof(double);
 }
 
 }  // namespace tumble

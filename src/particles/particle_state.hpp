@@ -13,6 +13,7 @@
 #pragma once
 #include <Kokkos_Core.hpp>
 #include <cstdint>
+#include <stdexcept>
 #include <string>
 #include <type_traits>
 
@@ -178,35 +179,65 @@ KOKKOS_INLINE_FUNCTION PartnerRecord load_partner(const ParticleState<Space>& p,
 
 // Copies row order(a) of `from` into row a of `to` (1-D or 2-D Views; two
 // overloads because nvcc refuses a lambda capture inside `if constexpr`).
-template <class View, class Space>
-void permute_rows(const View& from, const View& to, const Kokkos::View<int*, Space>& order, int n,
-                  std::integral_constant<int, 1>) {
-  Kokkos::parallel_for(
-      "tumble::particles::permute", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int a) { to(a) = from(order(a)); });
+// Scratch for re-ordering in place: 32 bytes a particle (the widest
+// particle array's row), kept from one re-ordering to the next.
+template <class Space>
+using PermuteScratch = Kokkos::View<double* [4], Kokkos::LayoutRight, Space>;
+
+// Element k of row i of a rank-1 (k ignored) or rank-2 view.
+template <class View>
+KOKKOS_INLINE_FUNCTION auto& row_element(const View& v, int i, int k) {
+  if constexpr (View::rank == 1) {
+    (void)k;
+    return v(i);
+  } else {
+    return v(i, k);
+  }
 }
+
+// Rows `first + stride * a` (a = 0 .. n-1) of v, columns 0 .. cols-1,
+// permuted in place: row a takes old row order(a), through `scratch` (at
+// least n * cols elements of v's type fit in it). Two passes, gather into
+// the scratch and copy back; no allocation.
 template <class View, class Space>
-void permute_rows(const View& from, const View& to, const Kokkos::View<int*, Space>& order, int n,
-                  std::integral_constant<int, 2>) {
-  const int cols = static_cast<int>(from.extent(1));
+void permute_rows_in_place(const View& v, const Kokkos::View<int*, Space>& order, int n, int cols, int first,
+                           int stride, const PermuteScratch<Space>& scratch) {
+  using T = typename View::non_const_value_type;
+  if (cols < 1 || cols * sizeof(T) > sizeof(double) * 4) throw std::logic_error("permute_rows_in_place: rows wider than the scratch");
+  const Kokkos::View<T**, Kokkos::LayoutRight, Space, Kokkos::MemoryTraits<Kokkos::Unmanaged>> tmp(
+      reinterpret_cast<T*>(scratch.data()), n, cols);
   Kokkos::parallel_for(
-      "tumble::particles::permute", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int a) {
-        const int i = order(a);
-        for (int k = 0; k < cols; ++k) to(a, k) = from(i, k);
+      "tumble::particles::permute_gather", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int a) {
+        const int i = first + stride * order(a);
+        for (int k = 0; k < cols; ++k) tmp(a, k) = row_element(v, i, k);
+      });
+  Kokkos::parallel_for(
+      "tumble::particles::permute_store", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int a) {
+        const int i = first + stride * a;
+        for (int k = 0; k < cols; ++k) row_element(v, i, k) = tmp(a, k);
       });
 }
 
-// Permutes every particle array: new index a holds old particle order(a).
-// The new arrays are allocated here and the old ones freed: re-ordering is
-// rare (every few list builds), and a permanent second copy would add the
-// whole state's size per particle.
+// Grows `scratch` to n rows when it is smaller (contents not kept).
 template <class Space>
-void permute_particles(ParticleState<Space>& p, const Kokkos::View<int*, Space>& order) {
-  ParticleState<Space> q(p.n);
-  ParticleState<Space>::zip_arrays(p, q, [&](const auto& from, const auto& to) {
-    using View = std::decay_t<decltype(from)>;
-    permute_rows(from, to, order, p.n, std::integral_constant<int, static_cast<int>(View::rank)>{});
+void reserve_permute_scratch(PermuteScratch<Space>& scratch, int n) {
+  if (static_cast<int>(scratch.extent(0)) < n) scratch = PermuteScratch<Space>("tumble::particles::permute_scratch", n);
+}
+
+// Permutes every particle array in place: new index a holds old particle
+// order(a). Why in place, through a kept scratch of 32 bytes a particle:
+// a new state allocated and the old one freed at each re-ordering (as
+// before 2026-12-22) cost eight device allocations and frees, each a wait
+// for the device, and for a moment twice the state's memory.
+template <class Space>
+void permute_particles(const ParticleState<Space>& p, const Kokkos::View<int*, Space>& order,
+                       PermuteScratch<Space>& scratch) {
+  reserve_permute_scratch(scratch, p.n);
+  p.for_each_array([&](ParticleArray, const auto& view) {
+    using View = std::decay_t<decltype(view)>;
+    const int cols = View::rank == 1 ? 1 : static_cast<int>(view.extent(1));
+    permute_rows_in_place(view, order, p.n, cols, 0, 1, scratch);
   });
-  p = q;
 }
 
 }  // namespace tumble

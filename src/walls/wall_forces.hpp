@@ -364,24 +364,17 @@ void compute_wall_forces(const ParticleState<Space>& p, const WallSet<Space>& wa
       });
 }
 
-// Re-orders the wall history with the particles (new index a = old order(a)).
+// Re-orders the wall history with the particles (new index a = old
+// order(a)), in place through the particles' scratch (a slot at a time:
+// a slot's rows are 3 numbers), with no allocation (particles/particle_state).
 template <class Space>
-void permute_wall_history(WallContacts<Space>& contacts, const Kokkos::View<int*, Space>& order) {
+void permute_wall_history(const WallContacts<Space>& contacts, const Kokkos::View<int*, Space>& order,
+                          const PermuteScratch<Space>& scratch) {
   const int ns = contacts.slot_count;
   if (ns == 0) return;
-  typename WallContacts<Space>::History next("tumble::Walls::history", contacts.history.extent(0));
-  Kokkos::View<Tags*, Space> moved("tumble::Walls::slot_tags", contacts.tags.extent(0));
-  const auto old = contacts.history;
-  const auto was = contacts.tags;
-  Kokkos::parallel_for(
-      "tumble::Walls::permute_history", Kokkos::RangePolicy<Space>(0, static_cast<int>(order.extent(0))),
-      KOKKOS_LAMBDA(int a) {
-        for (int j = 0; j < ns; ++j)
-          for (int c = 0; c < 3; ++c) next(a * ns + j, c) = old(order(a) * ns + j, c);
-        moved(a) = was(order(a));
-      });
-  contacts.history = next;
-  contacts.tags = moved;
+  const int n = static_cast<int>(order.extent(0));
+  for (int j = 0; j < ns; ++j) permute_rows_in_place(contacts.history, order, n, 3, j, ns, scratch);
+  permute_rows_in_place(contacts.tags, order, n, 1, 0, 1, scratch);
 }
 
 }  // namespace tumble

@@ -215,14 +215,25 @@ TEMPLATE_LIST_TEST_CASE("re-ordering puts the particles in the Morton order of t
     const HostParticles after = sim.download();
     INFO("round " << round);
     REQUIRE(after.id == expected);
-    // Re-ordering only permutes: each particle keeps its position bit for bit.
+    // Re-ordering only permutes: each particle keeps its state bit for bit
+    // (the arrays are permuted in place through one scratch, one after
+    // another: particles/particle_state.hpp).
     std::vector<int> at(before.n);
     for (int i = 0; i < before.n; ++i) at[before.id[i]] = i;
     int moved = 0;
     for (int a = 0; a < after.n; ++a) {
       const int i = at[after.id[a]];
       moved += i != a;
-      for (int k = 0; k < 3; ++k) REQUIRE(after.x[3 * a + k] == before.x[3 * i + k]);
+      for (int k = 0; k < 3; ++k) {
+        REQUIRE(after.x[3 * a + k] == before.x[3 * i + k]);
+        REQUIRE(after.v[3 * a + k] == before.v[3 * i + k]);
+        REQUIRE(after.w[3 * a + k] == before.w[3 * i + k]);
+        REQUIRE(after.force[3 * a + k] == before.force[3 * i + k]);
+        REQUIRE(after.torque[3 * a + k] == before.torque[3 * i + k]);
+      }
+      REQUIRE(after.radius[a] == before.radius[i]);
+      REQUIRE(after.material[a] == before.material[i]);
+      REQUIRE(after.species[a] == before.species[i]);
     }
     moved_total += moved;
     // A second re-ordering at once changes nothing (a Morton order is its
