@@ -155,18 +155,41 @@ struct PartnerRecord {
   int material;
 };
 
+// Row j of a record array (4 doubles, 32 bytes). On a GPU as two 16-byte
+// loads through the read-only data path (the kernels that call this never
+// write the records they read); elsewhere four plain loads. Kokkos aligns a
+// View's data to 128 bytes and each row is 32, so the 16-byte loads are
+// aligned. Why: the contact kernel waits on its partner loads (Nsight
+// Compute, 2026-12-22: 4.3 of 10.5 stall cycles an instruction on L1TEX
+// data), and four 8-byte loads a record were four requests each.
+struct Record4 {
+  double a, b, c, d;
+};
+template <class View>
+KOKKOS_INLINE_FUNCTION Record4 load_record(const View& r, int j) {
+#if defined(__CUDA_ARCH__)
+  const double2* q = reinterpret_cast<const double2*>(&r(j, 0));
+  const double2 lo = __ldg(q), hi = __ldg(q + 1);
+  return Record4{lo.x, lo.y, hi.x, hi.y};
+#else
+  return Record4{r(j, 0), r(j, 1), r(j, 2), r(j, 3)};
+#endif
+}
+
 template <class Space>
 KOKKOS_INLINE_FUNCTION void load_position(const ParticleState<Space>& p, int j, PartnerRecord& r) {
-  r.x = Vec3{p.pos(j, 0), p.pos(j, 1), p.pos(j, 2)};
-  r.radius = p.pos(j, 3);
+  const Record4 x = load_record(p.pos, j);
+  r.x = Vec3{x.a, x.b, x.c};
+  r.radius = x.d;
 }
 
 template <class Space>
 KOKKOS_INLINE_FUNCTION void load_motion(const ParticleState<Space>& p, int j, PartnerRecord& r) {
-  r.v = Vec3{p.vel(j, 0), p.vel(j, 1), p.vel(j, 2)};
-  r.inv_mass = p.vel(j, 3);
-  r.w = Vec3{p.spin(j, 0), p.spin(j, 1), p.spin(j, 2)};
-  r.material = static_cast<int>(p.spin(j, 3));
+  const Record4 v = load_record(p.vel, j), w = load_record(p.spin, j);
+  r.v = Vec3{v.a, v.b, v.c};
+  r.inv_mass = v.d;
+  r.w = Vec3{w.a, w.b, w.c};
+  r.material = static_cast<int>(w.d);
 }
 
 template <class Space>
@@ -177,8 +200,6 @@ KOKKOS_INLINE_FUNCTION PartnerRecord load_partner(const ParticleState<Space>& p,
   return r;
 }
 
-// Copies row order(a) of `from` into row a of `to` (1-D or 2-D Views; two
-// overloads because nvcc refuses a lambda capture inside `if constexpr`).
 // Scratch for re-ordering in place: 32 bytes a particle (the widest
 // particle array's row), kept from one re-ordering to the next.
 template <class Space>
