@@ -83,11 +83,12 @@ TEMPLATE_LIST_TEST_CASE("over 1024 cells along an axis the re-ordering follows t
     pos(i, 2) = (cz + 0.5) * cell;
     pos(i, 3) = 0.001;
   }
-  // The grid starts at the lowest centre: pin both ends of the line.
+  // The grid starts at the lowest centre: pin both ends of the line
+  // (particle 0 in the layer z = 0, particle 1 in z = 1).
   pos(0, 0) = 0.5 * cell;
-  cell_of[0] = 1501 * (0 % 2);
+  cell_of[0] = 0;
   pos(1, 0) = 1500.5 * cell;
-  cell_of[1] = 1500 + 1501 * (1 % 2);
+  cell_of[1] = 1500 + 1501;
   Kokkos::deep_copy(p.pos, pos);
   CellGrid<Space> grid;
   grid.bin(p, cell);
