@@ -33,6 +33,7 @@
 #include "contacts/saved_list.hpp"
 #include "model/accumulation.hpp"
 #include "contacts/cell_grid.hpp"
+#include "contacts/lane_policy.hpp"
 #include "core/device_fill.hpp"
 #include "particles/particle_state.hpp"
 #include "particles/state_arrays.hpp"
@@ -97,6 +98,13 @@ class NeighbourList {
   // radius: the rolling resistance), and one unused slot (64-byte rows).
   using Results = Kokkos::View<StateReal* [8], Kokkos::LayoutRight, Space>;
 
+  // Vector lanes a row is shared among in the kernels that keep and
+  // transfer the history at a rebuild: on a GPU the lanes of a warp then
+  // read consecutive entries of one row (a thread a row read 32 rows' worth
+  // of scattered entries at once); one on the CPU (each thread walks its
+  // rows). Measured: benchmarks/RESULTS.md, 2026-12-22.
+  static constexpr int history_lanes = runs_on_host<Space> ? 1 : 8;
+
   Ints offsets;     // n + 1
   Ints partners;    // entries (capacity may be larger)
   History history;  // tangential displacement per entry, seen from the row's particle
@@ -146,12 +154,19 @@ class NeighbourList {
     const auto hist = history;
     const auto id = p.id;
     const auto row = old_.row_of_id;
+    using Member = typename Kokkos::TeamPolicy<Space>::member_type;
     Kokkos::parallel_for(
-        "tumble::NeighbourList::count_kept", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
+        "tumble::NeighbourList::count_kept", lane_policy<Space>(n, history_lanes), KOKKOS_LAMBDA(const Member& m) {
+          const int i = lane_particle(m);
+          if (i >= n) return;
           int count = 0;
-          for (int e = off(i); e < off(i + 1); ++e) count += has_history(hist, e) ? 1 : 0;
-          counts(i) = count;
-          row(id(i)) = i;  // the row of each id, for the transfer
+          Kokkos::parallel_reduce(
+              Kokkos::ThreadVectorRange(m, off(i), off(i + 1)),
+              [&](int e, int& kept) { kept += has_history(hist, e) ? 1 : 0; }, count);
+          Kokkos::single(Kokkos::PerThread(m), [&]() {
+            counts(i) = count;
+            row(id(i)) = i;  // the row of each id, for the transfer
+          });
         });
     const int kept = prefix_sum(counts, old_.offsets, n);
     grow(old_.partner_id, kept, "tumble::NeighbourList::old_partner_id");
@@ -160,15 +175,25 @@ class NeighbourList {
     const auto ooff = old_.offsets;
     const auto pid = old_.partner_id;
     const auto ohist = old_.history;
+    // Each kept entry's place in its row's kept range: a scan over the
+    // row's lanes, in entry order. The range counts from 0: Kokkos 3.4's
+    // CUDA vector scan ignores a range's start (Kokkos_Cuda_Team.hpp).
     Kokkos::parallel_for(
-        "tumble::NeighbourList::keep_ids", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
-          int k = ooff(i);
-          for (int e = off(i); e < off(i + 1); ++e) {
-            if (!has_history(hist, e)) continue;
-            pid(k) = id(part(e));
-            for (int c = 0; c < 3; ++c) ohist(k, c) = hist(e, c);
-            ++k;
-          }
+        "tumble::NeighbourList::keep_ids", lane_policy<Space>(n, history_lanes), KOKKOS_LAMBDA(const Member& m) {
+          const int i = lane_particle(m);
+          if (i >= n) return;
+          const int first = ooff(i), row_start = off(i);
+          Kokkos::parallel_scan(Kokkos::ThreadVectorRange(m, off(i + 1) - row_start),
+                                [&](int a, int& before, bool final) {
+                                  const int e = row_start + a;
+                                  const bool keep = has_history(hist, e);
+                                  if (final && keep) {
+                                    const int k = first + before;
+                                    pid(k) = id(part(e));
+                                    for (int c = 0; c < 3; ++c) ohist(k, c) = hist(e, c);
+                                  }
+                                  before += keep ? 1 : 0;
+                                });
         });
   }
 
@@ -238,10 +263,14 @@ class NeighbourList {
     const auto ohist = old_.history;
     const auto orow = old_.row_of_id;
     const bool full = !half;
+    using Member = typename Kokkos::TeamPolicy<Space>::member_type;
     Kokkos::parallel_for(
-        "tumble::NeighbourList::transfer_history", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
+        "tumble::NeighbourList::transfer_history", lane_policy<Space>(n, history_lanes),
+        KOKKOS_LAMBDA(const Member& m) {
+          const int i = lane_particle(m);
+          if (i >= n) return;
           const std::int64_t self = id(i);
-          for (int e = off(i); e < off(i + 1); ++e) {
+          Kokkos::parallel_for(Kokkos::ThreadVectorRange(m, off(i), off(i + 1)), [&](int e) {
             const std::int64_t other = id(part(e));
             // In a half list the pair was kept in the row of the lower old
             // index, seen from that particle; seen from the other, negated.
@@ -262,7 +291,7 @@ class NeighbourList {
             hist(e, 0) = h0;
             hist(e, 1) = h1;
             hist(e, 2) = h2;
-          }
+          });
         });
     old_.valid = false;
   }

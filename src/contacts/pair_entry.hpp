@@ -9,6 +9,7 @@
 #include <type_traits>
 
 #include "contacts/contact_log.hpp"
+#include "contacts/lane_policy.hpp"
 #include "core/backend.hpp"
 #include "contacts/neighbour_list.hpp"
 #include "laws/hertz_mindlin.hpp"
@@ -88,15 +89,6 @@ struct PairEntries {
   Kokkos::View<int*, Space> partner_off, partner_entry;
   typename NeighbourList<Space>::Results results;
 };
-
-// The team policy of the GPU kernels that share a particle's list row among
-// `lanes` vector lanes: one particle per team member, 128 threads per GPU
-// block; a CPU team is one thread (its lanes run in order).
-template <class Space>
-Kokkos::TeamPolicy<Space> lane_policy(int n, int lanes) {
-  const int team = runs_on_host<Space> ? 1 : std::max(1, 128 / lanes);
-  return Kokkos::TeamPolicy<Space>((n + team - 1) / team, team, lanes);
-}
 
 // The range policy of the kernels that run one CPU thread per particle
 // over its list row: handed out in chunks of 512 particles as threads come

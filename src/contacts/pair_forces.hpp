@@ -66,7 +66,7 @@ void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const Pai
   Kokkos::parallel_for(
       "tumble::Contacts::forces_lanes", lane_policy<Space>(n, e.lanes),
       KOKKOS_LAMBDA(const typename Policy::member_type& m) {
-        const int i = m.league_rank() * m.team_size() + m.team_rank();
+        const int i = lane_particle(m);
         if (i >= n || e.stale() != 0) return;  // all lanes of a particle leave together
         const PartnerRecord self = load_partner(p, i);
         PairTotal pairs;

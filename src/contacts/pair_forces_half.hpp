@@ -89,7 +89,7 @@ void contact_forces_half(const ParticleState<Space>& p, const PairEntries<Space>
   const Policy policy = lane_policy<Space>(n, e.lanes);
   Kokkos::parallel_for(
       "tumble::Contacts::pair_results_lanes", policy, KOKKOS_LAMBDA(const typename Policy::member_type& m) {
-        const int i = m.league_rank() * m.team_size() + m.team_rank();
+        const int i = lane_particle(m);
         if (i >= n || e.stale() != 0) return;
         const PartnerRecord self = load_partner(p, i);
         Kokkos::parallel_for(Kokkos::ThreadVectorRange(m, e.off(i), e.off(i + 1)),
@@ -97,7 +97,7 @@ void contact_forces_half(const ParticleState<Space>& p, const PairEntries<Space>
       });
   Kokkos::parallel_for(
       "tumble::Contacts::gather_lanes", policy, KOKKOS_LAMBDA(const typename Policy::member_type& m) {
-        const int i = m.league_rank() * m.team_size() + m.team_rank();
+        const int i = lane_particle(m);
         if (i >= n || e.stale() != 0) return;
         const int own = e.off(i + 1) - e.off(i);
         const int all = own + e.partner_off(i + 1) - e.partner_off(i);
