@@ -97,19 +97,6 @@ struct ParticleState {
     f(ParticleArray::id, id);
   }
 
-  // Calls f(a_view, b_view) for every array of two states, pairwise.
-  template <class F>
-  static void zip_arrays(const ParticleState& a, const ParticleState& b, F&& f) {
-    f(a.pos, b.pos);
-    f(a.vel, b.vel);
-    f(a.spin, b.spin);
-    f(a.load, b.load);
-    f(a.torque, b.torque);
-    f(a.inv_inertia, b.inv_inertia);
-    f(a.species, b.species);
-    f(a.id, b.id);
-  }
-
   void allocate(int count) {
     n = count;
     pos = Records("tumble::particles::pos", n);

@@ -366,13 +366,15 @@ void compute_wall_forces(const ParticleState<Space>& p, const WallSet<Space>& wa
 
 // Re-orders the wall history with the particles (new index a = old
 // order(a)), in place through the particles' scratch (a slot at a time:
-// a slot's rows are 3 numbers), with no allocation (particles/particle_state).
+// a slot's rows are 3 numbers), with no allocation once the scratch holds
+// a row a particle (particles/particle_state).
 template <class Space>
 void permute_wall_history(const WallContacts<Space>& contacts, const Kokkos::View<int*, Space>& order,
-                          const PermuteScratch<Space>& scratch) {
+                          PermuteScratch<Space>& scratch) {
   const int ns = contacts.slot_count;
   if (ns == 0) return;
   const int n = static_cast<int>(order.extent(0));
+  reserve_permute_scratch(scratch, n);
   for (int j = 0; j < ns; ++j) permute_rows_in_place(contacts.history, order, n, 3, j, ns, scratch);
   permute_rows_in_place(contacts.tags, order, n, 1, 0, 1, scratch);
 }
