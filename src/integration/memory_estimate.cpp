@@ -20,7 +20,7 @@ constexpr double candidates_per_particle = 14.0;
 // spheres has about 6 contacts a particle (the coordination number of random
 // close packing), with a margin for beds pressed harder or polydisperse.
 constexpr double contacts_per_particle = 8.0;
-constexpr double spare = 1.2;  // NeighbourList::grow keeps a fifth more
+constexpr double spare = 1.2;  // NeighbourList::grow and CellOrder keep a fifth more
 
 std::string gib(double bytes) {
   char text[32];
@@ -41,7 +41,7 @@ DeviceMemoryEstimate estimate_device_memory(const Model& model, bool host) {
   // Position, velocity and spin records in double, the load record, torque
   // and 1/I in the state's precision (core/precision.hpp).
   const double real = sizeof(StateReal);
-  const double state = 3 * 32.0 + 4 * real + 3 * real + real + 4.0 + 8.0 + 4.0 + 32.0 + 1.2 * 8 * 4.0 + 2 * 4.0 + 8 * 4.0;
+  const double state = 3 * 32.0 + 4 * real + 3 * real + real + 4.0 + 8.0 + 4.0 + 32.0 + spare * 8 * 4.0 + 2 * 4.0 + 8 * 4.0;
   // Per stored entry: partner and history; in the deterministic mode a
   // half list's entry also 64 bytes of results and its place in the
   // transposed index. Per pair with a history (touching), the rebuild's
@@ -61,7 +61,7 @@ DeviceMemoryEstimate estimate_device_memory(const Model& model, bool host) {
   const double wall_history = std::min(walls, double(wall_history_slots)) * 3 * real + 8.0 + 8.0;
   DeviceMemoryEstimate e;
   e.particle_bytes = n * (state + spare * list + rows + wall_history) +
-                     (1.0 + 1.2) * 4096 * 4.0;
+                     (1.0 + spare) * 4096 * 4.0;
   for (const WallInput& w : model.walls) {
     // A band block holds the 5^3 nodes of 4^3 cells at 16 bytes a node, and
     // each block of the grid has a 4-byte slot.
