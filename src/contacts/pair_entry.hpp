@@ -47,16 +47,16 @@ KOKKOS_INLINE_FUNCTION void pair_geometry(const PartnerRecord& self, const Partn
   g.overlap_before = sum - norm(d - dt * (other.v - self.v));
 }
 
-// Evaluates list entry e (particle `self` with partner j, loaded into
-// `other`) and updates its history; false when the pair does not touch (the
-// history is then dropped, and j's velocity and spin are never read).
-// Row e of `log` (contacts/contact_log.hpp) records it when logging is on.
+// Evaluates list entry e (particle `self` with partner j, whose position
+// and radius are already in `other`) and updates its history; false when
+// the pair does not touch (the history is then dropped, and j's velocity
+// and spin are never read). Row e of `log` (contacts/contact_log.hpp)
+// records it when logging is on.
 template <class Space, class Hist, class Params, class Log>
-KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const PartnerRecord& self, int j,
-                                           const Hist& hist, const Log& log, const Params& params, int materials,
-                                           int e, double dt, PartnerRecord& other, laws::ContactGeometry& g,
-                                           laws::ContactResponse& r) {
-  load_position(p, j, other);
+KOKKOS_INLINE_FUNCTION bool evaluate_loaded(const ParticleState<Space>& p, const PartnerRecord& self, int j,
+                                            const Hist& hist, const Log& log, const Params& params, int materials,
+                                            int e, double dt, PartnerRecord& other, laws::ContactGeometry& g,
+                                            laws::ContactResponse& r) {
   const Vec3 d = other.x - self.x;
   const double sum = self.radius + other.radius;
   const double dist2 = norm2(d);
@@ -72,6 +72,16 @@ KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const 
   store3(hist, e, delta_t);
   log_contact(log, e, g, r);
   return true;
+}
+
+// The same, loading j's position first (the kernels without a look-ahead).
+template <class Space, class Hist, class Params, class Log>
+KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const PartnerRecord& self, int j,
+                                           const Hist& hist, const Log& log, const Params& params, int materials,
+                                           int e, double dt, PartnerRecord& other, laws::ContactGeometry& g,
+                                           laws::ContactResponse& r) {
+  load_position(p, j, other);
+  return evaluate_loaded(p, self, j, hist, log, params, materials, e, dt, other, g, r);
 }
 
 // What both contact kernels read of the list and the pair table, copied

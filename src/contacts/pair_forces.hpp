@@ -20,6 +20,17 @@ namespace tumble {
 
 // Deterministic mode: one kernel; each particle sums its own pairs in row
 // order, then its walls. One thread per particle (every backend's default).
+// The next entry's partner index and position are loaded before this entry
+// is evaluated, so that the next distance test does not wait for two
+// dependent loads: the kernel is latency-bound (ncu, benchmarks/RESULTS.md).
+// On an H100 the study case went from 7.6e8 to 7.8e8 particle-steps/s
+// (double), 8.1e8 to 8.4e8 (mixed), 2 mm beads from 1.04e9 to 1.08e9
+// (2026-12-22). Deeper look-aheads, skipping to the next touching entry and
+// a reciprocal square root in the geometry were all slower (RESULTS.md,
+// eighteenth session). On a GPU the new loop changed nvcc's multiply-add
+// fusion, so CUDA runs differ from earlier builds in the last bits (each
+// build is reproducible run to run); the CPU's default, a half list, does
+// not use this kernel.
 template <class Space, class Log>
 void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntries<Space>& entries,
                                   const WallContactSum<Space>& walls_of, Vec3 gravity, double dt, const Log& log) {
@@ -31,11 +42,25 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
         Vec3 f = (1.0 / self.inv_mass) * gravity;
         Vec3 t{0.0, 0.0, 0.0};
         double roll = 0.0;
-        for (int k = e.off(i); k < e.off(i + 1); ++k) {
-          PartnerRecord other;
+        // Entry k + 1's index and position are loaded ahead (see above).
+        const int end = e.off(i + 1);
+        int k = e.off(i);
+        PartnerRecord ahead;
+        int j_ahead = 0;
+        if (k < end) {
+          j_ahead = e.part(k);
+          load_position(p, j_ahead, ahead);
+        }
+        for (; k < end; ++k) {
+          PartnerRecord other = ahead;
+          const int j = j_ahead;
+          if (k + 1 < end) {
+            j_ahead = e.part(k + 1);
+            load_position(p, j_ahead, ahead);
+          }
           laws::ContactGeometry g;
           laws::ContactResponse r;
-          if (!evaluate_entry(p, self, e.part(k), e.hist, log, e.params, e.nm, k, dt, other, g, r)) continue;
+          if (!evaluate_loaded(p, self, j, e.hist, log, e.params, e.nm, k, dt, other, g, r)) continue;
           f += r.force;
           t += r.torque;
           roll += r.rolling;
