@@ -22,6 +22,20 @@ if(TUMBLE_PRECISION STREQUAL "mixed")
 elseif(NOT TUMBLE_PRECISION STREQUAL "double")
   message(FATAL_ERROR "TUMBLE_PRECISION must be double or mixed, not '${TUMBLE_PRECISION}'")
 endif()
+# The contact law's arithmetic (src/core/precision.hpp, LawReal): double, or
+# float on a geometry computed in double (a mixed build only). Not the
+# default: on this CPU it made the pair kernel 22 % slower, and it has not
+# yet been measured on a GPU (benchmarks/RESULTS.md, 2026-12-24).
+set(TUMBLE_LAW_PRECISION double CACHE STRING "Contact law arithmetic: double, or float (needs TUMBLE_PRECISION=mixed)")
+set_property(CACHE TUMBLE_LAW_PRECISION PROPERTY STRINGS double float)
+if(TUMBLE_LAW_PRECISION STREQUAL "float")
+  if(NOT TUMBLE_PRECISION STREQUAL "mixed")
+    message(FATAL_ERROR "TUMBLE_LAW_PRECISION=float needs TUMBLE_PRECISION=mixed (the histories and forces it writes are float there)")
+  endif()
+  add_compile_definitions(TUMBLE_FLOAT_LAW=1)
+elseif(NOT TUMBLE_LAW_PRECISION STREQUAL "double")
+  message(FATAL_ERROR "TUMBLE_LAW_PRECISION must be double or float, not '${TUMBLE_LAW_PRECISION}'")
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(TumbleDependencies)   # every find_package, with a clear error per miss

@@ -45,10 +45,13 @@ int run_info(const CommonOptions& common) {
 #ifdef KOKKOS_ENABLE_OPENMP
   std::cout << "OpenMP backend threads: " << Kokkos::OpenMP::concurrency() << "\n";
 #endif
+  const bool law_in_float = sizeof(LawReal) < sizeof(double);
   std::cout << "precision: " << precision_name
             << (sizeof(StateReal) == sizeof(double) ? " (the whole particle state in double)\n"
-                                      : " (positions, velocities, spins and contact arithmetic in double; forces, "
-                                        "torques, 1/I and contact histories stored in float)\n");
+                : law_in_float ? " (positions, velocities, spins and the pair geometry in double; the contact law "
+                                 "in float; forces, torques, 1/I and contact histories stored in float)\n"
+                               : " (positions, velocities, spins and contact arithmetic in double; forces, "
+                                 "torques, 1/I and contact histories stored in float)\n");
   std::ostringstream config;
   Kokkos::print_configuration(config, true);
   std::cout << "--- Kokkos configuration ---\n" << config.str();

@@ -36,13 +36,13 @@ template <class Space>
 using ContactLogView = Kokkos::View<double* [ContactLogColumns::count], Kokkos::LayoutRight, Space>;
 
 // Row `row` of `log`: in contact, with geometry g and response r.
-template <class Log>
-KOKKOS_INLINE_FUNCTION void log_contact(const Log& log, int row, const laws::ContactGeometry& g,
-                                        const laws::ContactResponse& r) {
+template <class Log, class R>
+KOKKOS_INLINE_FUNCTION void log_contact(const Log& log, int row, const laws::ContactGeometryT<R>& g,
+                                        const laws::ContactResponseT<R>& r) {
   if (log.extent(0) == 0) return;
   using C = ContactLogColumns;
   // F = F_t - |F_n| n (laws/hertz_mindlin.hpp), so F_t = F + |F_n| n.
-  const Vec3 f_t = r.force + r.normal * g.normal;
+  const Vec3T<R> f_t = r.force + r.normal * g.normal;
   log(row, C::touching) = 1.0;
   log(row, C::overlap) = g.overlap;
   log(row, C::normal_force) = r.normal;
@@ -67,8 +67,9 @@ KOKKOS_INLINE_FUNCTION void log_no_contact(const Log& log, int row) {
 // a GPU runs the logged kernel with an empty log (contacts/pair_forces.hpp
 // says why).
 struct NoContactLog {};
-KOKKOS_INLINE_FUNCTION void log_contact(const NoContactLog&, int, const laws::ContactGeometry&,
-                                        const laws::ContactResponse&) {}
+template <class R>
+KOKKOS_INLINE_FUNCTION void log_contact(const NoContactLog&, int, const laws::ContactGeometryT<R>&,
+                                        const laws::ContactResponseT<R>&) {}
 KOKKOS_INLINE_FUNCTION void log_no_contact(const NoContactLog&, int) {}
 
 // The simulation's two logs: pairs by list entry, walls by i * walls + k.

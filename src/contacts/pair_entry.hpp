@@ -32,7 +32,8 @@ struct PairTable {
 // is exact: the drift that led here moved both centres by dt times the
 // velocities they have now.
 KOKKOS_INLINE_FUNCTION void pair_geometry(const PartnerRecord& self, const PartnerRecord& other, Vec3 d, double dist2,
-                                          double dt, laws::ContactGeometry& g) {
+                                          double dt, laws::LawGeometry& law_g) {
+  laws::ContactGeometry g;
   const double sum = self.radius + other.radius;
   const double dist = std::sqrt(dist2);
   g.normal = (1.0 / dist) * d;
@@ -45,6 +46,7 @@ KOKKOS_INLINE_FUNCTION void pair_geometry(const PartnerRecord& self, const Partn
   g.lever = self.radius;
   g.radius = self.radius;
   g.overlap_before = sum - norm(d - dt * (other.v - self.v));
+  law_g = laws::in_precision<LawReal>(g);
 }
 
 // Evaluates list entry e (particle `self` with partner j, whose position
@@ -55,8 +57,8 @@ KOKKOS_INLINE_FUNCTION void pair_geometry(const PartnerRecord& self, const Partn
 template <class Space, class Hist, class Params, class Log>
 KOKKOS_INLINE_FUNCTION bool evaluate_loaded(const ParticleState<Space>& p, const PartnerRecord& self, int j,
                                             const Hist& hist, const Log& log, const Params& params, int materials,
-                                            int e, double dt, PartnerRecord& other, laws::ContactGeometry& g,
-                                            laws::ContactResponse& r) {
+                                            int e, double dt, PartnerRecord& other, laws::LawGeometry& g,
+                                            laws::LawResponse& r) {
   const Vec3 d = other.x - self.x;
   const double sum = self.radius + other.radius;
   const double dist2 = norm2(d);
@@ -67,7 +69,7 @@ KOKKOS_INLINE_FUNCTION bool evaluate_loaded(const ParticleState<Space>& p, const
   }
   load_motion(p, j, other);
   pair_geometry(self, other, d, dist2, dt, g);
-  Vec3 delta_t = load3(hist, e);
+  Vec3T<LawReal> delta_t = load3<LawReal>(hist, e);
   r = laws::contact_response(params(self.material * materials + other.material), g, dt, delta_t);
   store3(hist, e, delta_t);
   log_contact(log, e, g, r);
@@ -78,8 +80,8 @@ KOKKOS_INLINE_FUNCTION bool evaluate_loaded(const ParticleState<Space>& p, const
 template <class Space, class Hist, class Params, class Log>
 KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const PartnerRecord& self, int j,
                                            const Hist& hist, const Log& log, const Params& params, int materials,
-                                           int e, double dt, PartnerRecord& other, laws::ContactGeometry& g,
-                                           laws::ContactResponse& r) {
+                                           int e, double dt, PartnerRecord& other, laws::LawGeometry& g,
+                                           laws::LawResponse& r) {
   load_position(p, j, other);
   return evaluate_loaded(p, self, j, hist, log, params, materials, e, dt, other, g, r);
 }

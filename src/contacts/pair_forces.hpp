@@ -58,11 +58,11 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
             j_ahead = e.part(k + 1);
             load_position(p, j_ahead, ahead);
           }
-          laws::ContactGeometry g;
-          laws::ContactResponse r;
+          laws::LawGeometry g;
+          laws::LawResponse r;
           if (!evaluate_loaded(p, self, j, e.hist, log, e.params, e.nm, k, dt, other, g, r)) continue;
-          f += r.force;
-          t += r.torque;
+          f += vec_cast<double>(r.force);
+          t += vec_cast<double>(r.torque);
           roll += r.rolling;
         }
         store_total(p, i, f, t, roll, walls_of);
@@ -99,11 +99,11 @@ void contact_forces_deterministic_lanes(const ParticleState<Space>& p, const Pai
             Kokkos::ThreadVectorRange(m, e.off(i), e.off(i + 1)),
             [&](int k, PairTotal& sum) {
               PartnerRecord other;
-              laws::ContactGeometry g;
-              laws::ContactResponse r;
+              laws::LawGeometry g;
+              laws::LawResponse r;
               if (!evaluate_entry(p, self, e.part(k), e.hist, log, e.params, e.nm, k, dt, other, g, r)) return;
-              sum.force += r.force;
-              sum.torque += r.torque;
+              sum.force += vec_cast<double>(r.force);
+              sum.torque += vec_cast<double>(r.torque);
               sum.rolling += r.rolling;
             },
             pairs);
@@ -136,17 +136,17 @@ void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Spac
         for (int k = e.off(i); k < e.off(i + 1); ++k) {
           const int j = e.part(k);  // j > i: the half list holds each pair once, in the lower row
           PartnerRecord other;
-          laws::ContactGeometry g;
-          laws::ContactResponse r;
+          laws::LawGeometry g;
+          laws::LawResponse r;
           if (!evaluate_entry(p, self, j, e.hist, log, e.params, e.nm, k, dt, other, g, r)) continue;
           const laws::PairParams& pp = e.params(self.material * e.nm + other.material);
-          f += r.force;
-          t += r.torque;
+          f += vec_cast<double>(r.force);
+          t += vec_cast<double>(r.torque);
           roll += r.rolling;
           // Reaction on j: opposite force; torque arm -R_j n, so (-R_j n) x (-F_t).
           const double rj = other.radius;
-          const Vec3 f_t = r.force + r.normal * g.normal;
-          const Vec3 tj = cross(rj * g.normal, f_t);
+          const Vec3T<LawReal> f_t = r.force + r.normal * g.normal;
+          const Vec3T<LawReal> tj = cross(static_cast<LawReal>(rj) * g.normal, f_t);
           Kokkos::atomic_add(&p.load(j, 0), StateReal(-r.force.x));
           Kokkos::atomic_add(&p.load(j, 1), StateReal(-r.force.y));
           Kokkos::atomic_add(&p.load(j, 2), StateReal(-r.force.z));

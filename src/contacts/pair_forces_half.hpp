@@ -30,15 +30,15 @@ template <class Space, class Log>
 KOKKOS_INLINE_FUNCTION void pair_result(const ParticleState<Space>& p, const PairEntries<Space>& en, const Log& log,
                                         const PartnerRecord& self, int e, double dt) {
   PartnerRecord other;
-  laws::ContactGeometry g;
-  laws::ContactResponse r;
+  laws::LawGeometry g;
+  laws::LawResponse r;
   const auto& out = en.results;
   if (!evaluate_entry(p, self, en.part(e), en.hist, log, en.params, en.nm, e, dt, other, g, r)) {
     for (int k = 0; k < 7; ++k) out(e, k) = 0.0;
     return;
   }
   // F_t from the force on self: F = F_t - |F_n| n.
-  const Vec3 c = cross(g.normal, r.force + r.normal * g.normal);
+  const Vec3T<LawReal> c = cross(g.normal, r.force + r.normal * g.normal);
   out(e, 0) = r.force.x;
   out(e, 1) = r.force.y;
   out(e, 2) = r.force.z;

@@ -12,15 +12,30 @@
 // overlap is 1e-6 of the tote's size, below float's resolution of a position
 // there (about 2e-8 m), so positions cannot be float. docs/physics.md lists
 // what changes.
+//
+// LawReal: the contact law's arithmetic (laws/, the kernels' LawGeometry),
+// double unless a mixed build also sets TUMBLE_LAW_PRECISION=float; then
+// the law runs in float on the pair's geometry computed in double from the
+// positions and rounded once. Why an option and not the mixed default: a
+// GPU kernel at 128 registers that waits on double-precision chains might
+// gain from float, but on this CPU the pair kernel was 22 % slower with it
+// and on a GPU it is not yet measured (benchmarks/RESULTS.md, 2026-12-24).
 #pragma once
 
 namespace tumble {
 
 #if defined(TUMBLE_MIXED_PRECISION) && TUMBLE_MIXED_PRECISION
 using StateReal = float;
+#if defined(TUMBLE_FLOAT_LAW) && TUMBLE_FLOAT_LAW
+using LawReal = float;
+inline constexpr const char* precision_name = "mixed, law in float";
+#else
+using LawReal = double;
 inline constexpr const char* precision_name = "mixed";
+#endif
 #else
 using StateReal = double;
+using LawReal = double;
 inline constexpr const char* precision_name = "double";
 #endif
 

@@ -1,4 +1,5 @@
-// core/vec3: a plain 3-vector of doubles for device code (Eigen stays on the
+// core/vec3: a plain 3-vector (of doubles, or of floats for the mixed
+// build's contact law) for device code (Eigen stays on the
 // host). POD, so it can live in Kokkos Views and be passed to kernels.
 #pragma once
 #include <cmath>
@@ -7,23 +8,56 @@
 
 namespace tumble {
 
-struct Vec3 {
-  double x, y, z;
+// The type T itself, in a context where a template argument is not deduced
+// from it (std::type_identity is C++20): `2.0 * v` for a Vec3T<float> v
+// takes its scalar type from the vector.
+template <class T>
+struct same_type {
+  using type = T;
 };
+template <class T>
+using scalar_t = typename same_type<T>::type;
 
-TUMBLE_HD Vec3 operator+(Vec3 a, Vec3 b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
-TUMBLE_HD Vec3 operator-(Vec3 a, Vec3 b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
-TUMBLE_HD Vec3 operator-(Vec3 a) { return {-a.x, -a.y, -a.z}; }
-TUMBLE_HD Vec3 operator*(double s, Vec3 a) { return {s * a.x, s * a.y, s * a.z}; }
-TUMBLE_HD Vec3 operator*(Vec3 a, double s) { return {s * a.x, s * a.y, s * a.z}; }
-TUMBLE_HD Vec3& operator+=(Vec3& a, Vec3 b) { a.x += b.x; a.y += b.y; a.z += b.z; return a; }
-TUMBLE_HD Vec3& operator-=(Vec3& a, Vec3 b) { a.x -= b.x; a.y -= b.y; a.z -= b.z; return a; }
-TUMBLE_HD double dot(Vec3 a, Vec3 b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
-TUMBLE_HD Vec3 cross(Vec3 a, Vec3 b) {
+// A 3-vector of R. Double is the state's and the host's type (Vec3); a
+// mixed-precision build runs the contact law in float (core/precision.hpp,
+// LawReal), on Vec3T<float>.
+template <class R>
+struct Vec3T {
+  R x, y, z;
+};
+using Vec3 = Vec3T<double>;
+
+template <class R>
+TUMBLE_HD Vec3T<R> operator+(Vec3T<R> a, Vec3T<R> b) { return {a.x + b.x, a.y + b.y, a.z + b.z}; }
+template <class R>
+TUMBLE_HD Vec3T<R> operator-(Vec3T<R> a, Vec3T<R> b) { return {a.x - b.x, a.y - b.y, a.z - b.z}; }
+template <class R>
+TUMBLE_HD Vec3T<R> operator-(Vec3T<R> a) { return {-a.x, -a.y, -a.z}; }
+template <class R>
+TUMBLE_HD Vec3T<R> operator*(scalar_t<R> s, Vec3T<R> a) { return {s * a.x, s * a.y, s * a.z}; }
+template <class R>
+TUMBLE_HD Vec3T<R> operator*(Vec3T<R> a, scalar_t<R> s) { return {s * a.x, s * a.y, s * a.z}; }
+template <class R>
+TUMBLE_HD Vec3T<R>& operator+=(Vec3T<R>& a, Vec3T<R> b) { a.x += b.x; a.y += b.y; a.z += b.z; return a; }
+template <class R>
+TUMBLE_HD Vec3T<R>& operator-=(Vec3T<R>& a, Vec3T<R> b) { a.x -= b.x; a.y -= b.y; a.z -= b.z; return a; }
+template <class R>
+TUMBLE_HD R dot(Vec3T<R> a, Vec3T<R> b) { return a.x * b.x + a.y * b.y + a.z * b.z; }
+template <class R>
+TUMBLE_HD Vec3T<R> cross(Vec3T<R> a, Vec3T<R> b) {
   return {a.y * b.z - a.z * b.y, a.z * b.x - a.x * b.z, a.x * b.y - a.y * b.x};
 }
-TUMBLE_HD double norm2(Vec3 a) { return dot(a, a); }
-TUMBLE_HD double norm(Vec3 a) { return std::sqrt(dot(a, a)); }
+template <class R>
+TUMBLE_HD R norm2(Vec3T<R> a) { return dot(a, a); }
+template <class R>
+TUMBLE_HD R norm(Vec3T<R> a) { return std::sqrt(dot(a, a)); }
+
+// The vector in another precision (each component rounded once when
+// narrowing; exact when widening).
+template <class To, class From>
+TUMBLE_HD Vec3T<To> vec_cast(Vec3T<From> a) {
+  return {static_cast<To>(a.x), static_cast<To>(a.y), static_cast<To>(a.z)};
+}
 
 // Row-major 3x3 matrix, used for the body rotation.
 struct Mat3 {

@@ -6,7 +6,10 @@
 // look inside it. The law is one per case, so the branch goes the same way
 // for every pair of a kernel (no divergence on the GPU).
 #pragma once
+#include <type_traits>
+
 #include "core/host_device.hpp"
+#include "core/precision.hpp"
 #include "core/vec3.hpp"
 #include "laws/linear_spring_dashpot.hpp"
 #include "laws/no_slip_tangential.hpp"
@@ -17,31 +20,58 @@
 
 namespace tumble::laws {
 
-struct ContactGeometry {
-  Vec3 normal;      // unit normal from this particle towards the other body
-  double overlap;   // delta_n > 0
-  Vec3 velocity;    // velocity of this particle's contact point minus the other's
-  double r_eff;     // R*
-  double m_eff;     // m*
-  double lever;     // distance from this particle's centre to the contact point
-  double radius;    // this particle's radius (rolling resistance)
-  double overlap_before = 0.0;  // delta_n one step earlier (<= 0: not touching then, or unknown)
+// R: the precision of the law's arithmetic, double (ContactGeometry,
+// ContactResponse) or float (the mixed build's kernels, LawReal in
+// core/precision.hpp). The caller computes the overlaps in double from the
+// positions and rounds them once.
+template <class R>
+struct ContactGeometryT {
+  Vec3T<R> normal;      // unit normal from this particle towards the other body
+  R overlap;            // delta_n > 0
+  Vec3T<R> velocity;    // velocity of this particle's contact point minus the other's
+  R r_eff;              // R*
+  R m_eff;              // m*
+  R lever;              // distance from this particle's centre to the contact point
+  R radius;             // this particle's radius (rolling resistance)
+  R overlap_before = 0;  // delta_n one step earlier (<= 0: not touching then, or unknown)
 };
+using ContactGeometry = ContactGeometryT<double>;
 
-struct ContactResponse {
-  Vec3 force;        // on this particle
-  Vec3 torque;       // on this particle, from the tangential force
-  double rolling;    // magnitude of the rolling resistance on this particle
-  double normal;     // clipped total normal force magnitude
+template <class R>
+struct ContactResponseT {
+  Vec3T<R> force;   // on this particle
+  Vec3T<R> torque;  // on this particle, from the tangential force
+  R rolling;        // magnitude of the rolling resistance on this particle
+  R normal;         // clipped total normal force magnitude
 };
+using ContactResponse = ContactResponseT<double>;
 
-TUMBLE_HD ContactResponse contact_response(const PairParams& p, const ContactGeometry& g, double dt,
-                                           Vec3& delta_t) {
-  const double approach = dot(g.velocity, g.normal);
-  const Vec3 v_t = g.velocity - approach * g.normal;
+// The geometry, computed in double, for a law in R (each value rounded once).
+template <class R>
+TUMBLE_HD ContactGeometryT<R> in_precision(const ContactGeometry& g) {
+  if constexpr (std::is_same_v<R, double>) {
+    return g;
+  } else {
+    return ContactGeometryT<R>{vec_cast<R>(g.normal),   static_cast<R>(g.overlap), vec_cast<R>(g.velocity),
+                               static_cast<R>(g.r_eff), static_cast<R>(g.m_eff),   static_cast<R>(g.lever),
+                               static_cast<R>(g.radius), static_cast<R>(g.overlap_before)};
+  }
+}
+
+// The law as the contact kernels run it: in double, or in float in a
+// mixed-precision build (LawReal, core/precision.hpp; docs/physics.md lists
+// what that changes).
+using LawGeometry = ContactGeometryT<LawReal>;
+using LawResponse = ContactResponseT<LawReal>;
+
+template <class R>
+TUMBLE_HD ContactResponseT<R> contact_response(const PairParams& p, const ContactGeometryT<R>& g, scalar_t<R> dt,
+                                               Vec3T<R>& delta_t) {
+  const R approach = dot(g.velocity, g.normal);
+  const Vec3T<R> v_t = g.velocity - approach * g.normal;
   delta_t = project_history(delta_t, g.normal);
-  NormalForce fn;
-  Vec3 f_t;
+  NormalForceT<R> fn;
+  Vec3T<R> f_t;
   if (p.law == ContactLaw::linear_spring_dashpot) {
     fn = linear_normal(p, g.overlap, approach, g.m_eff);
     f_t = linear_tangential(p, fn.total, g.m_eff, v_t, dt, delta_t);
@@ -52,10 +82,10 @@ TUMBLE_HD ContactResponse contact_response(const PairParams& p, const ContactGeo
               ? no_slip_tangential(p, fn.total, g.overlap, g.r_eff, g.m_eff, v_t, dt, delta_t)
               : mindlin_tangential(p, fn.elastic, fn.total, g.overlap, g.m_eff, v_t, dt, delta_t);
   }
-  ContactResponse r;
+  ContactResponseT<R> r;
   r.force = f_t - fn.total * g.normal;
   r.torque = cross(g.lever * g.normal, f_t);
-  r.rolling = rolling_resistance(p.mu_r, g.radius, fn.total);
+  r.rolling = rolling_resistance<R>(static_cast<R>(p.mu_r), g.radius, fn.total);
   r.normal = fn.total;
   return r;
 }

@@ -25,16 +25,21 @@
 namespace tumble::laws {
 
 // approach_speed = V_ij . n_ij, positive when the surfaces approach.
-TUMBLE_HD NormalForce linear_normal(const PairParams& p, double overlap, double approach_speed, double m_eff) {
-  NormalForce f;
-  f.elastic = p.k_n * overlap;
-  const double total = f.elastic + 2.0 * p.c_n * std::sqrt(m_eff * p.k_n) * approach_speed;
-  f.total = total > 0.0 ? total : 0.0;
+template <class R>
+TUMBLE_HD NormalForceT<R> linear_normal(const PairParams& p, R overlap, scalar_t<R> approach_speed, scalar_t<R> m_eff) {
+  const R k_n = static_cast<R>(p.k_n);
+  NormalForceT<R> f;
+  f.elastic = k_n * overlap;
+  const R total = f.elastic + R(2) * static_cast<R>(p.c_n) * std::sqrt(m_eff * k_n) * approach_speed;
+  f.total = total > R(0) ? total : R(0);
   return f;
 }
 
-TUMBLE_HD Vec3 linear_tangential(const PairParams& p, double f_n, double m_eff, Vec3 v_t, double dt, Vec3& delta_t) {
-  return coulomb_spring_tangential(p.k_t, p.mu_s, p.c_t, f_n, m_eff, v_t, dt, delta_t);
+template <class R>
+TUMBLE_HD Vec3T<R> linear_tangential(const PairParams& p, R f_n, scalar_t<R> m_eff, Vec3T<R> v_t, scalar_t<R> dt,
+                                     Vec3T<R>& delta_t) {
+  return coulomb_spring_tangential(static_cast<R>(p.k_t), static_cast<R>(p.mu_s), static_cast<R>(p.c_t), f_n, m_eff,
+                                   v_t, dt, delta_t);
 }
 
 }  // namespace tumble::laws

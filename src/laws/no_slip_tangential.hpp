@@ -35,9 +35,10 @@ namespace tumble::laws {
 
 // Mindlin's tangential stiffness 8 G* a. The pair stores Y* and
 // Y* / (4 G*) (pair_params.hpp), so 8 G* = 2 Y* / slip_factor.
-TUMBLE_HD double no_slip_stiffness(const PairParams& p, double overlap, double r_eff) {
-  if (!(p.slip_factor > 0.0) || !(overlap > 0.0)) return 0.0;
-  return 2.0 * p.y_star / p.slip_factor * std::sqrt(r_eff * overlap);
+template <class R>
+TUMBLE_HD R no_slip_stiffness(const PairParams& p, R overlap, scalar_t<R> r_eff) {
+  if (!(p.slip_factor > 0.0) || !(overlap > R(0))) return R(0);
+  return static_cast<R>(2.0 * p.y_star / p.slip_factor) * std::sqrt(r_eff * overlap);
 }
 
 // A linear tangential spring k_t and dashpot 2 c_t sqrt(m* k_t) capped by
@@ -46,33 +47,35 @@ TUMBLE_HD double no_slip_stiffness(const PairParams& p, double overlap, double r
 // rescaled where k_t depends on the overlap) by V_t dt and returns the
 // tangential force on the particle whose relative contact-point velocity is
 // v_t; f_n is the total (damped, clipped) normal force.
-TUMBLE_HD Vec3 coulomb_spring_tangential(double k_t, double mu_s, double c_t, double f_n, double m_eff, Vec3 v_t,
-                                         double dt, Vec3& delta_t) {
+template <class R>
+TUMBLE_HD Vec3T<R> coulomb_spring_tangential(R k_t, scalar_t<R> mu_s, scalar_t<R> c_t, scalar_t<R> f_n,
+                                             scalar_t<R> m_eff, Vec3T<R> v_t, scalar_t<R> dt, Vec3T<R>& delta_t) {
   delta_t += dt * v_t;
-  const double friction_limit = mu_s * f_n;
-  if (!(k_t > 0.0) || !(friction_limit > 0.0)) {
-    delta_t = Vec3{0.0, 0.0, 0.0};
-    return Vec3{0.0, 0.0, 0.0};
+  const R friction_limit = mu_s * f_n;
+  if (!(k_t > R(0)) || !(friction_limit > R(0))) {
+    delta_t = Vec3T<R>{0, 0, 0};
+    return Vec3T<R>{0, 0, 0};
   }
-  const double spring2 = k_t * k_t * norm2(delta_t);
+  const R spring2 = k_t * k_t * norm2(delta_t);
   if (spring2 >= friction_limit * friction_limit) {
     // Sliding: the spring alone reaches the limit; the history is clamped to
     // it and the force is pure Coulomb.
-    const double scale = friction_limit / std::sqrt(spring2);
+    const R scale = friction_limit / std::sqrt(spring2);
     delta_t = scale * delta_t;
     return -k_t * delta_t;
   }
-  Vec3 force = -k_t * delta_t - 2.0 * c_t * std::sqrt(m_eff * k_t) * v_t;
-  const double magnitude2 = norm2(force);
+  Vec3T<R> force = -k_t * delta_t - R(2) * c_t * std::sqrt(m_eff * k_t) * v_t;
+  const R magnitude2 = norm2(force);
   if (magnitude2 > friction_limit * friction_limit) force = (friction_limit / std::sqrt(magnitude2)) * force;
   return force;
 }
 
 // The no-slip law: Mindlin's stiffness at the current overlap.
-TUMBLE_HD Vec3 no_slip_tangential(const PairParams& p, double f_n, double overlap, double r_eff, double m_eff,
-                                  Vec3 v_t, double dt, Vec3& delta_t) {
-  return coulomb_spring_tangential(no_slip_stiffness(p, overlap, r_eff), p.mu_s, p.c_t, f_n, m_eff, v_t, dt,
-                                   delta_t);
+template <class R>
+TUMBLE_HD Vec3T<R> no_slip_tangential(const PairParams& p, R f_n, scalar_t<R> overlap, scalar_t<R> r_eff,
+                                      scalar_t<R> m_eff, Vec3T<R> v_t, scalar_t<R> dt, Vec3T<R>& delta_t) {
+  return coulomb_spring_tangential(no_slip_stiffness(p, overlap, r_eff), static_cast<R>(p.mu_s),
+                                   static_cast<R>(p.c_t), f_n, m_eff, v_t, dt, delta_t);
 }
 
 }  // namespace tumble::laws

@@ -7,24 +7,32 @@
 #include <cmath>
 
 #include "core/host_device.hpp"
+#include "core/vec3.hpp"
 #include "laws/pair_params.hpp"
 
 namespace tumble::laws {
 
-struct NormalForce {
-  double elastic;  // |F_cn|, the Hertz part (feeds the friction limit)
-  double total;    // magnitude of the clipped total, repulsive >= 0
+// R: the arithmetic's precision (double, or float for the mixed build's
+// law, core/precision.hpp); the pair's constants are stored in double and
+// rounded to R where they are used.
+template <class R>
+struct NormalForceT {
+  R elastic;  // |F_cn|, the Hertz part (feeds the friction limit)
+  R total;    // magnitude of the clipped total, repulsive >= 0
 };
+using NormalForce = NormalForceT<double>;
 
 // approach_speed = V_ij . n_ij, positive when the surfaces approach.
-TUMBLE_HD NormalForce hertz_normal(const PairParams& p, double overlap, double approach_speed,
-                                   double r_eff, double m_eff) {
-  const double contact_radius = std::sqrt(r_eff * overlap);  // a = sqrt(R* delta)
-  NormalForce f;
-  f.elastic = (4.0 / 3.0) * p.y_star * contact_radius * overlap;
-  const double damping = p.c_n * std::sqrt(6.0 * m_eff * p.y_star * contact_radius) * approach_speed;
-  const double total = f.elastic + damping;
-  f.total = total > 0.0 ? total : 0.0;
+template <class R>
+TUMBLE_HD NormalForceT<R> hertz_normal(const PairParams& p, R overlap, scalar_t<R> approach_speed, scalar_t<R> r_eff,
+                                       scalar_t<R> m_eff) {
+  const R y_star = static_cast<R>(p.y_star);
+  const R contact_radius = std::sqrt(r_eff * overlap);  // a = sqrt(R* delta)
+  NormalForceT<R> f;
+  f.elastic = R(4.0 / 3.0) * y_star * contact_radius * overlap;
+  const R damping = static_cast<R>(p.c_n) * std::sqrt(R(6) * m_eff * y_star * contact_radius) * approach_speed;
+  const R total = f.elastic + damping;
+  f.total = total > R(0) ? total : R(0);
   return f;
 }
 

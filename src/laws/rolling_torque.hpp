@@ -12,7 +12,8 @@
 
 namespace tumble::laws {
 
-TUMBLE_HD double rolling_resistance(double mu_r, double radius, double f_n_total) {
+template <class R>
+TUMBLE_HD R rolling_resistance(scalar_t<R> mu_r, scalar_t<R> radius, R f_n_total) {
   return mu_r * radius * f_n_total;
 }
 

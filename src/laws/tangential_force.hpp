@@ -40,11 +40,12 @@
 namespace tumble::laws {
 
 // Rotates the stored displacement into the plane normal to n, keeping its length.
-TUMBLE_HD Vec3 project_history(Vec3 delta_t, Vec3 n) {
-  const double before = norm2(delta_t);
-  Vec3 in_plane = delta_t - dot(delta_t, n) * n;
-  const double after = norm2(in_plane);
-  if (after > 0.0) in_plane = std::sqrt(before / after) * in_plane;
+template <class R>
+TUMBLE_HD Vec3T<R> project_history(Vec3T<R> delta_t, Vec3T<R> n) {
+  const R before = norm2(delta_t);
+  Vec3T<R> in_plane = delta_t - dot(delta_t, n) * n;
+  const R after = norm2(in_plane);
+  if (after > R(0)) in_plane = std::sqrt(before / after) * in_plane;
   return in_plane;
 }
 
@@ -57,38 +58,41 @@ TUMBLE_HD Vec3 project_history(Vec3 delta_t, Vec3 n) {
 // the concavity of g, the stored energy never: checked for every xi and
 // overlap ratio in tests/unit/contact_law_test). One square root: an exact
 // inversion of g(xi) cost a cube root and doubled the pair time.
-TUMBLE_HD void rescale_history_for_loading(double overlap, double overlap_before, Vec3& delta_t) {
-  if (!(overlap_before > 0.0) || !(overlap > overlap_before)) return;
+template <class R>
+TUMBLE_HD void rescale_history_for_loading(scalar_t<R> overlap, scalar_t<R> overlap_before, Vec3T<R>& delta_t) {
+  if (!(overlap_before > R(0)) || !(overlap > overlap_before)) return;
   delta_t = std::sqrt(overlap_before / overlap) * delta_t;
 }
 
 // Updates delta_t (already projected and rescaled) by V_t dt and returns the
 // tangential force on the particle whose relative contact-point velocity is
 // v_t. f_cn: the elastic normal force; f_n: the total (damped, clipped) one.
-TUMBLE_HD Vec3 mindlin_tangential(const PairParams& p, double f_cn, double f_n, double overlap, double m_eff,
-                                  Vec3 v_t, double dt, Vec3& delta_t) {
+template <class R>
+TUMBLE_HD Vec3T<R> mindlin_tangential(const PairParams& p, R f_cn, scalar_t<R> f_n, scalar_t<R> overlap,
+                                      scalar_t<R> m_eff, Vec3T<R> v_t, scalar_t<R> dt, Vec3T<R>& delta_t) {
   delta_t += dt * v_t;
-  const double slip_limit = p.mu_s * overlap * p.slip_factor;
-  const double friction_limit = p.mu_s * f_cn;
-  if (!(slip_limit > 0.0) || !(friction_limit > 0.0)) {
-    delta_t = Vec3{0.0, 0.0, 0.0};
-    return Vec3{0.0, 0.0, 0.0};
+  const R mu_s = static_cast<R>(p.mu_s);
+  const R slip_limit = mu_s * overlap * static_cast<R>(p.slip_factor);
+  const R friction_limit = mu_s * f_cn;
+  if (!(slip_limit > R(0)) || !(friction_limit > R(0))) {
+    delta_t = Vec3T<R>{0, 0, 0};
+    return Vec3T<R>{0, 0, 0};
   }
-  const double cap = p.mu_s * (f_n < f_cn ? f_n : f_cn);  // Coulomb on the force carried
-  const double length = norm(delta_t);
-  Vec3 force{0.0, 0.0, 0.0};
+  const R cap = mu_s * (f_n < f_cn ? f_n : f_cn);  // Coulomb on the force carried
+  const R length = norm(delta_t);
+  Vec3T<R> force{0, 0, 0};
   if (length >= slip_limit) {
     // Sliding: clamp the history to the slip limit, pure Coulomb force.
     delta_t = (slip_limit / length) * delta_t;
     force = (-friction_limit / slip_limit) * delta_t;
   } else {
-    const double rest = 1.0 - length / slip_limit;  // 1 - xi
-    if (length > 0.0) force = (-friction_limit * (1.0 - rest * std::sqrt(rest)) / length) * delta_t;
-    const double c = p.c_t * std::sqrt(6.0 * m_eff * friction_limit * std::sqrt(rest) / slip_limit);
+    const R rest = R(1) - length / slip_limit;  // 1 - xi
+    if (length > R(0)) force = (-friction_limit * (R(1) - rest * std::sqrt(rest)) / length) * delta_t;
+    const R c = static_cast<R>(p.c_t) * std::sqrt(R(6) * m_eff * friction_limit * std::sqrt(rest) / slip_limit);
     force -= c * v_t;
   }
-  const double magnitude2 = norm2(force);
-  if (magnitude2 > cap * cap) force = (cap > 0.0 ? cap / std::sqrt(magnitude2) : 0.0) * force;
+  const R magnitude2 = norm2(force);
+  if (magnitude2 > cap * cap) force = (cap > R(0) ? cap / std::sqrt(magnitude2) : R(0)) * force;
   return force;
 }
 

@@ -118,13 +118,14 @@ struct ParticleState {
   }
 };
 
-// A 3-vector stored in the first three columns of row i.
-template <class View>
-KOKKOS_INLINE_FUNCTION Vec3 load3(const View& a, int i) {
-  return Vec3{a(i, 0), a(i, 1), a(i, 2)};
+// A 3-vector stored in the first three columns of row i (loaded as a
+// vector of R: double unless asked, float for the mixed build's law).
+template <class R = double, class View>
+KOKKOS_INLINE_FUNCTION Vec3T<R> load3(const View& a, int i) {
+  return Vec3T<R>{static_cast<R>(a(i, 0)), static_cast<R>(a(i, 1)), static_cast<R>(a(i, 2))};
 }
-template <class View>
-KOKKOS_INLINE_FUNCTION void store3(const View& a, int i, Vec3 value) {
+template <class View, class R>
+KOKKOS_INLINE_FUNCTION void store3(const View& a, int i, Vec3T<R> value) {
   a(i, 0) = value.x;
   a(i, 1) = value.y;
   a(i, 2) = value.z;

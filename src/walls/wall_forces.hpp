@@ -332,19 +332,22 @@ struct WallContactSum {
     // for a plane at rest, first order in dt for a turning grid wall.
     c.overlap_before = overlap - dt * dot(c.velocity, c.normal);
     int j = slot_of(was, k);
-    Vec3 delta_t = j >= 0 ? load3(hist, i * ns + j) : Vec3{0.0, 0.0, 0.0};
+    using R = LawReal;  // the law's precision (core/precision.hpp)
+    Vec3T<R> delta_t = j >= 0 ? load3<R>(hist, i * ns + j) : Vec3T<R>{0, 0, 0};
     const int material = static_cast<int>(p.spin(i, 3));
-    const auto res = laws::contact_response(params(material * nwm + w.material), c, dt, delta_t);
+    const laws::LawGeometry law_c = laws::in_precision<R>(c);
+    const auto res = laws::contact_response(params(material * nwm + w.material), law_c, dt, delta_t);
     if (j < 0) j = claim(i, k, was);
     if (j >= 0) store3(hist, i * ns + j, delta_t);
-    log_contact(log, i * nw + k, c, res);
-    sum.force += res.force;
-    sum.torque += res.torque;
+    log_contact(log, i * nw + k, law_c, res);
+    const Vec3 force = vec_cast<double>(res.force), torque = vec_cast<double>(res.torque);
+    sum.force += force;
+    sum.torque += torque;
     sum.rolling += res.rolling;
     // About the axis through the centre c: the force acts at the contact,
     // (x_c - c) x F = (x_i - c) x F + (x_c - x_i) x F, and res.torque is
     // the second term plus the rolling couple.
-    if (w.rotating) sum.drive += dot(cross(xi - body.centre, res.force) + res.torque, body.axis);
+    if (w.rotating) sum.drive += dot(cross(xi - body.centre, force) + torque, body.axis);
   }
 
 };

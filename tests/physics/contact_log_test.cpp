@@ -70,10 +70,12 @@ std::vector<ContactRecord> check_log(const Simulation<Space>& sim) {
   int pairs = 0;
   for (const ContactRecord& c : log) {
     const Vec3 n = vec(c.normal), ft = vec(c.tangential);
-    CHECK(std::abs(norm(n) - 1.0) < 1e-12);
+    CHECK(std::abs(norm(n) - 1.0) < test::law_tolerance(1e-12, 4.0));
     CHECK(c.overlap > 0.0);
     CHECK(c.normal_force >= 0.0);
-    CHECK(dot(ft, n) == Approx(0.0).margin(1e-9 * (norm(ft) + 1e-30)));
+    // With the law in float F_t = F + |F_n| n is rounded against |F_n|.
+    const double ft_scale = norm(ft) + (test::law_in_float ? c.normal_force : 0.0) + 1e-30;
+    CHECK(dot(ft, n) == Approx(0.0).margin(test::law_tolerance(1e-9, 8.0) * ft_scale));
     scale = std::max(scale, c.normal_force);
     const Vec3 on_a = ft - c.normal_force * n;
     force[c.a] += on_a;
@@ -85,13 +87,13 @@ std::vector<ContactRecord> check_log(const Simulation<Space>& sim) {
       force[c.b] += -1.0 * on_a;
       torque[c.b] += cross(r * n, ft);  // lever -R n, force -F_t
       const Vec3 d = at(h.x, index[c.b]) - xa;
-      CHECK(c.overlap == Approx(2.0 * r - norm(d)).epsilon(1e-9));
-      CHECK(norm(n - (1.0 / norm(d)) * d) < 1e-12);
+      CHECK(c.overlap == Approx(2.0 * r - norm(d)).epsilon(test::law_tolerance(1e-9, 4.0)));
+      CHECK(norm(n - (1.0 / norm(d)) * d) < test::law_tolerance(1e-12, 4.0));
     } else {
       REQUIRE(c.wall < static_cast<int>(model.walls.size()));
       const WallSpec& w = model.walls[c.wall].spec;
-      CHECK(c.overlap == Approx(r - dot(xa - w.point, w.normal)).epsilon(1e-9));
-      CHECK(norm(n + w.normal) < 1e-12);  // towards the wall
+      CHECK(c.overlap == Approx(r - dot(xa - w.point, w.normal)).epsilon(test::law_tolerance(1e-9, 4.0)));
+      CHECK(norm(n + w.normal) < test::law_tolerance(1e-12, 4.0));  // towards the wall
     }
   }
   // Every touching pair once.

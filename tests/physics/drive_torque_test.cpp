@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "integration/simulation.hpp"
+#include "support/precision.hpp"
 #include "support/scenarios.hpp"
 #include "tumble/backend_list.hpp"
 
@@ -62,8 +63,8 @@ TEMPLATE_LIST_TEST_CASE("a sphere resting on a turning floor needs the drive tor
     sim.run_steps(200);
     // At rest under its weight (the sphere starts at the static overlap):
     // the contact force is m g; measured 2026-12-15 (OpenMP, Serial): equal
-    // to below 1e-10 relative.
-    CHECK(sim.drive_torque() == Approx(m * g * d).epsilon(1e-9));
+    // to below 1e-10 relative (with the law in float, a few of its roundings).
+    CHECK(sim.drive_torque() == Approx(m * g * d).epsilon(test::law_tolerance(1e-9)));
   }
   {
     Model model = floor_model(0.3, true, axis, centre, 0.0);

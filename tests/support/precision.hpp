@@ -22,4 +22,17 @@ constexpr double state_tolerance(double tol, double roundings = 4.0) {
   return mixed_precision ? std::max(tol, roundings * stored_rounding) : tol;
 }
 
+// The contact law's arithmetic (LawReal, core/precision.hpp): a mixed build
+// runs the law in float on a geometry computed in double and rounded once,
+// so what the law returns (forces, the logged normal and overlap) carries a
+// relative error of a few float roundings, up to a few tens along its chain
+// of roots and products, where a double build is exact to the last bits.
+inline constexpr double law_rounding = std::numeric_limits<LawReal>::epsilon();
+inline constexpr bool law_in_float = sizeof(LawReal) < sizeof(double);
+
+// `tol` in a double build; with the law in float at least `roundings` of its roundings.
+constexpr double law_tolerance(double tol, double roundings = 16.0) {
+  return law_in_float ? std::max(tol, roundings * law_rounding) : tol;
+}
+
 }  // namespace tumble::test

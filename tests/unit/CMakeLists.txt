@@ -24,6 +24,6 @@ target_sources(tumble_tests PRIVATE ${run_test_sources})
 tumble_host_only(${run_test_sources})
 
 # --- the contact law on plain numbers, every file in cases/ ([unit], host) ---
-set(law_test_sources contact_law_test.cpp law_choice_test.cpp case_files_test.cpp)
+set(law_test_sources contact_law_test.cpp law_choice_test.cpp law_precision_test.cpp case_files_test.cpp)
 target_sources(tumble_tests PRIVATE ${law_test_sources})
 tumble_host_only(${law_test_sources})
