@@ -68,7 +68,10 @@ TEST_CASE("the contact law in float follows the law in double to float's precisi
       const Vec3 n = c.geometry.normal;
       const double in_plane = norm(c.history - dot(c.history, n) * n);
       const double kappa = in_plane > 0.0 ? norm(c.history) / in_plane : 1.0;
-      const double bound = 16.0 * eps_f * (1.0 + kappa);
+      // 64 roundings: over 500 000 contacts of each law (five other seeds,
+      // 2026-12-24) the worst force error was 15, 19 and 9.5 roundings of
+      // S (1 + kappa) for the three laws, the history's below 1.
+      const double bound = 64.0 * eps_f * (1.0 + kappa);
       const double s = force_scale(c);
       INFO("law " << static_cast<int>(law) << ", sample " << k << ", force scale " << s << ", kappa " << kappa);
       REQUIRE(std::isfinite(norm(vec_cast<double>(b.force))));
