@@ -1,6 +1,5 @@
-// core/vec3: a plain 3-vector (of doubles, or of floats for the mixed
-// build's contact law) for device code (Eigen stays on the
-// host). POD, so it can live in Kokkos Views and be passed to kernels.
+// core/vec3: a plain 3-vector (of doubles, or of floats for a contact law
+// built in float) for device code (Eigen stays on the host). POD, so it can live in Kokkos Views and be passed to kernels.
 #pragma once
 #include <cmath>
 
@@ -19,8 +18,8 @@ template <class T>
 using scalar_t = typename same_type<T>::type;
 
 // A 3-vector of R. Double is the state's and the host's type (Vec3); a
-// mixed-precision build runs the contact law in float (core/precision.hpp,
-// LawReal), on Vec3T<float>.
+// mixed build with TUMBLE_LAW_PRECISION=float runs the contact law on
+// Vec3T<float> (core/precision.hpp, LawReal).
 template <class R>
 struct Vec3T {
   R x, y, z;

@@ -12,8 +12,8 @@
 
 namespace tumble::laws {
 
-// R: the arithmetic's precision (double, or float for the mixed build's
-// law, core/precision.hpp); the pair's constants are stored in double and
+// R: the arithmetic's precision (double, or float for a law built in
+// float, LawReal in core/precision.hpp); the pair's constants are stored in double and
 // rounded to R where they are used.
 template <class R>
 struct NormalForceT {

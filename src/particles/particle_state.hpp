@@ -119,7 +119,7 @@ struct ParticleState {
 };
 
 // A 3-vector stored in the first three columns of row i (loaded as a
-// vector of R: double unless asked, float for the mixed build's law).
+// vector of R: double unless asked, float for a law built in float).
 template <class R = double, class View>
 KOKKOS_INLINE_FUNCTION Vec3T<R> load3(const View& a, int i) {
   return Vec3T<R>{static_cast<R>(a(i, 0)), static_cast<R>(a(i, 1)), static_cast<R>(a(i, 2))};
