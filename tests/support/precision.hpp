@@ -17,9 +17,14 @@ namespace tumble::test {
 inline constexpr double stored_rounding = std::numeric_limits<StateReal>::epsilon();
 inline constexpr bool mixed_precision = sizeof(StateReal) < sizeof(double);
 
+// `tol`, or at least `roundings` roundings of `rounding` where `in_float`.
+constexpr double at_least_roundings(bool in_float, double tol, double roundings, double rounding) {
+  return in_float ? std::max(tol, roundings * rounding) : tol;
+}
+
 // `tol` in a double build; in a mixed build at least `roundings` roundings.
 constexpr double state_tolerance(double tol, double roundings = 4.0) {
-  return mixed_precision ? std::max(tol, roundings * stored_rounding) : tol;
+  return at_least_roundings(mixed_precision, tol, roundings, stored_rounding);
 }
 
 // The contact law's arithmetic (LawReal, core/precision.hpp): a mixed build
@@ -32,7 +37,7 @@ inline constexpr bool law_in_float = sizeof(LawReal) < sizeof(double);
 
 // `tol` in a double build; with the law in float at least `roundings` of its roundings.
 constexpr double law_tolerance(double tol, double roundings = 16.0) {
-  return law_in_float ? std::max(tol, roundings * law_rounding) : tol;
+  return at_least_roundings(law_in_float, tol, roundings, law_rounding);
 }
 
 }  // namespace tumble::test
