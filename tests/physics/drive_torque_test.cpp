@@ -63,7 +63,9 @@ TEMPLATE_LIST_TEST_CASE("a sphere resting on a turning floor needs the drive tor
     sim.run_steps(200);
     // At rest under its weight (the sphere starts at the static overlap):
     // the contact force is m g; measured 2026-12-15 (OpenMP, Serial): equal
-    // to below 1e-10 relative (with the law in float, a few of its roundings).
+    // to below 1e-10 relative; with the law in float 4.6e-8 relative, 0.4 of
+    // a float rounding (2026-12-24, OpenMP and Serial), against the 16 that
+    // law_tolerance allows.
     CHECK(sim.drive_torque() == Approx(m * g * d).epsilon(test::law_tolerance(1e-9)));
   }
   {
