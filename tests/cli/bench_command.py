@@ -11,7 +11,8 @@ Proves that
   that rate (to rounding), the phase split (list build, contacts,
   integration, host waits: each >= 0, contacts > 0), list entries and device
   bytes per particle (> 0), a measured copy bandwidth (> 0) and a fraction of
-  the floor in (0, 1];
+  the floor equal to the floor's bytes over that bandwidth over the
+  measured step time (positive; above 1 where the bed fits in cache);
 - the settled bed is shared: both backends report the same particle count
   for a size;
 - `--quiet` (after the subcommand) leaves stderr without the progress
@@ -49,8 +50,27 @@ for line in rows:
 with open(out_json) as f:
     data = json.load(f)
 jrows = data.get("rows", [])
-T.check(data.get("precision") in ("double", "mixed"), f"the build's precision named: {data.get('precision')!r}")
+PRECISIONS = ("double", "mixed", "mixed, law in float")  # core/precision.hpp
+T.check(data.get("precision") in PRECISIONS, f"the build's precision named: {data.get('precision')!r}")
 T.check(re.search(r"^precision: (double|mixed)", out, re.M) is not None, "the table names the precision")
+# Bytes of the state's precision: float in the mixed builds (core/precision.hpp).
+REAL = 8 if data.get("precision") == "double" else 4
+
+
+def floor_bytes_per_step(r):
+    """The bytes a step must move, as app/cmd_bench.cpp defines the floor:
+    every particle's state read and written once (position, velocity and
+    spin records in double; load, torque, 1/I in the state's precision;
+    species and id), every list entry's partner read and history read and
+    written, and over a deterministic half list (the CPU's default here)
+    each entry's results written once and read twice."""
+    n = r["particles"]
+    entries = r["entries_per_particle"] * n
+    state = 8.0 * 12 + REAL * 8 + 4 + 8
+    gathered = r["list"] == "half"  # this test runs the deterministic default
+    return 2.0 * n * state + entries * (4.0 + 2.0 * 3 * REAL + (3.0 * 8 * REAL + 4.0 if gathered else 0.0))
+
+
 T.check(len(jrows) == 2 * len(backends), f"{len(jrows)} JSON rows")
 for r in jrows:
     where = f"{r.get('backend')} {r.get('particles')}"
@@ -67,7 +87,14 @@ for r in jrows:
     T.check(r["entries_per_particle"] > 0, f"{where}: list entries per particle {r['entries_per_particle']}")
     T.check(r["device_bytes_per_particle"] > 0, f"{where}: bytes per particle")
     T.check(r["copy_bandwidth_bytes_per_second"] > 0, f"{where}: copy bandwidth")
-    T.check(0 < r["fraction_of_floor"] <= 1, f"{where}: fraction of floor {r['fraction_of_floor']} in (0, 1]")
+    # The floor's time over the measured step time. Not bounded by 1: the
+    # floor assumes every byte comes from memory at the copy bandwidth
+    # (measured over 256 MiB), and a bed this small fits in cache (a
+    # serial run of 300 beads made 1.4 times the floor on a busy CI
+    # machine, 2026-12-24); so it is checked against its definition.
+    floor = floor_bytes_per_step(r) / r["copy_bandwidth_bytes_per_second"] * r["steps"] / r["seconds"]
+    T.check(r["fraction_of_floor"] > 0 and abs(r["fraction_of_floor"] - floor) <= 1e-9 * floor,
+            f"{where}: fraction of floor {r['fraction_of_floor']} = floor bytes / bandwidth / step time ({floor})")
 for n in (150, 300):
     counts = {r["backend"]: r["particles"] for r in jrows if r["size"].startswith(str(n))}
     T.check(set(counts) == set(backends), f"size {n}: every backend timed ({sorted(counts)})")
