@@ -92,6 +92,9 @@ for r in jrows:
     # (measured over 256 MiB), and a bed this small fits in cache (a
     # serial run of 300 beads made 1.4 times the floor on a busy CI
     # machine, 2026-12-24); so it is checked against its definition.
+    # 1e-9: the JSON holds every figure to 17 digits, and entries per
+    # particle times particles gives back the entry count to about 1e-16,
+    # so only rounding separates the two; a wrong formula is off by percents.
     floor = floor_bytes_per_step(r) / r["copy_bandwidth_bytes_per_second"] * r["steps"] / r["seconds"]
     T.check(r["fraction_of_floor"] > 0 and abs(r["fraction_of_floor"] - floor) <= 1e-9 * floor,
             f"{where}: fraction of floor {r['fraction_of_floor']} = floor bytes / bandwidth / step time ({floor})")
