@@ -14,12 +14,16 @@
 // what changes.
 //
 // LawReal: the contact law's arithmetic (laws/, the kernels' LawGeometry),
-// double unless a mixed build also sets TUMBLE_LAW_PRECISION=float; then
-// the law runs in float on the pair's geometry computed in double from the
-// positions and rounded once. Why an option and not the mixed default: a
-// GPU kernel at 128 registers that waits on double-precision chains might
-// gain from float, but on this CPU the pair kernel was 22 % slower with it
-// and on a GPU it is not yet measured (benchmarks/RESULTS.md, 2026-12-24).
+// float in a mixed build that enables CUDA (TUMBLE_LAW_PRECISION=auto, the
+// default) or sets TUMBLE_LAW_PRECISION=float, double otherwise; in float
+// the law runs on the pair's geometry computed in double from the positions
+// and rounded once. Why it follows the backends: on an H100 the float law
+// made the study case 18 % faster than double and 10 % faster than mixed
+// with the law in double (its square roots, divisions and multiply-adds
+// issue far faster there), while on the 2-core CPU it made the pair kernel
+// 22 % slower (the conversions cost more than float saves);
+// benchmarks/RESULTS.md, 2026-12-24. One type per build: a CUDA mixed
+// build's CPU backends run the float law too.
 #pragma once
 
 namespace tumble {

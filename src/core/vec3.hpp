@@ -18,7 +18,7 @@ template <class T>
 using scalar_t = typename same_type<T>::type;
 
 // A 3-vector of R. Double is the state's and the host's type (Vec3); a
-// mixed build with TUMBLE_LAW_PRECISION=float runs the contact law on
+// mixed build with CUDA (or TUMBLE_LAW_PRECISION=float) runs the contact law on
 // Vec3T<float> (core/precision.hpp, LawReal).
 template <class R>
 struct Vec3T {

@@ -21,8 +21,8 @@
 namespace tumble::laws {
 
 // R: the precision of the law's arithmetic, double (ContactGeometry,
-// ContactResponse) or float (the kernels of a mixed build with
-// TUMBLE_LAW_PRECISION=float, LawReal in core/precision.hpp). The caller computes the overlaps in double from the
+// ContactResponse) or float (the kernels of a mixed build with CUDA or
+// with TUMBLE_LAW_PRECISION=float, LawReal in core/precision.hpp). The caller computes the overlaps in double from the
 // positions and rounds them once.
 template <class R>
 struct ContactGeometryT {
@@ -59,7 +59,7 @@ TUMBLE_HD ContactGeometryT<R> in_precision(const ContactGeometry& g) {
 }
 
 // The law as the contact kernels run it: in double, or in float in a mixed
-// build with TUMBLE_LAW_PRECISION=float (LawReal, core/precision.hpp;
+// build with CUDA or TUMBLE_LAW_PRECISION=float (LawReal, core/precision.hpp;
 // docs/physics.md lists what that changes).
 using LawGeometry = ContactGeometryT<LawReal>;
 using LawResponse = ContactResponseT<LawReal>;
