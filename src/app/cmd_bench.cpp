@@ -62,7 +62,7 @@ struct Row {
   double build_us = 0, contacts_us = 0, walls_us = 0, pairs_us = 0, integration_us = 0, host_wait_us = 0,
          health_us = 0;
   double builds_per_step = 0, entries_per_particle = 0, bytes_per_particle = 0, grid_mib = 0;
-  double copy_bandwidth = 0, floor_fraction = 0;
+  double copy_bandwidth = 0, floor_bytes = 0, floor_fraction = 0;
 };
 
 std::vector<Size> sizes_of(const BenchOptions& o) {
@@ -137,8 +137,8 @@ Row time_backend(const std::string& backend, const BlenderWorld& world, const Si
   row.bytes_per_particle = double(e->device_bytes() - e->wall_grid_bytes()) / std::max(1, row.particles);
   row.grid_mib = e->wall_grid_bytes() / 1048576.0;
   row.copy_bandwidth = copy_bandwidth(backend, std::size_t(256) << 20);
-  const double floor_seconds = row.copy_bandwidth > 0 ? bytes_per_step(*e, e->half_list() && world.model.accumulation == Accumulation::deterministic) /
-                                                      row.copy_bandwidth : 0.0;
+  row.floor_bytes = bytes_per_step(*e, e->half_list() && world.model.accumulation == Accumulation::deterministic);
+  const double floor_seconds = row.copy_bandwidth > 0 ? row.floor_bytes / row.copy_bandwidth : 0.0;
   row.floor_fraction = seconds > 0 ? floor_seconds * o.steps / seconds : 0.0;
   return row;
 }
@@ -190,6 +190,7 @@ std::string rows_json(const std::vector<Row>& rows, const BenchOptions& o) {
                            {"device_bytes_per_particle", r.bytes_per_particle},
                            {"grid_mib", r.grid_mib},
                            {"copy_bandwidth_bytes_per_second", r.copy_bandwidth},
+                           {"floor_bytes_per_step", r.floor_bytes},
                            {"fraction_of_floor", r.floor_fraction}});
   return out.dump(2) + "\n";
 }

@@ -10,9 +10,11 @@ Proves that
   steps, positive particle-steps/s, ns per particle-step equal to 1e9 over
   that rate (to rounding), the phase split (list build, contacts,
   integration, host waits: each >= 0, contacts > 0), list entries and device
-  bytes per particle (> 0), a measured copy bandwidth (> 0) and a fraction of
-  the floor equal to the floor's bytes over that bandwidth over the
-  measured step time (positive; above 1 where the bed fits in cache);
+  bytes per particle (> 0), a measured copy bandwidth (> 0), the floor's
+  bytes a step equal to the floor's definition recomputed here from the
+  row, and a fraction of the floor equal to those bytes over that
+  bandwidth over the measured step time (positive; above 1 where the bed
+  fits in cache);
 - the settled bed is shared: both backends report the same particle count
   for a size;
 - `--quiet` (after the subcommand) leaves stderr without the progress
@@ -95,7 +97,12 @@ for r in jrows:
     # 1e-9: the JSON holds every figure to 17 digits, and entries per
     # particle times particles gives back the entry count to about 1e-16,
     # so only rounding separates the two; a wrong formula is off by percents.
-    floor = floor_bytes_per_step(r) / r["copy_bandwidth_bytes_per_second"] * r["steps"] / r["seconds"]
+    # The bytes as written, against the definition recomputed here (an
+    # independent statement of it: a change to either shows as a mismatch).
+    expected_bytes = floor_bytes_per_step(r)
+    T.check(abs(r["floor_bytes_per_step"] - expected_bytes) <= 1e-9 * expected_bytes,
+            f"{where}: floor bytes per step {r['floor_bytes_per_step']} = the floor's definition ({expected_bytes})")
+    floor = r["floor_bytes_per_step"] / r["copy_bandwidth_bytes_per_second"] * r["steps"] / r["seconds"]
     T.check(r["fraction_of_floor"] > 0 and abs(r["fraction_of_floor"] - floor) <= 1e-9 * floor,
             f"{where}: fraction of floor {r['fraction_of_floor']} = floor bytes / bandwidth / step time ({floor})")
 for n in (150, 300):
