@@ -38,7 +38,7 @@ set(TUMBLE_LAW_PRECISION auto CACHE STRING "Contact law arithmetic: auto (float 
 set_property(CACHE TUMBLE_LAW_PRECISION PROPERTY STRINGS auto double float)
 set(tumble_law_precision "${TUMBLE_LAW_PRECISION}")
 if(tumble_law_precision STREQUAL "auto")
-  list(FIND Kokkos_DEVICES CUDA tumble_cuda_index)
+  list(FIND TUMBLE_BACKEND_NAMES cuda tumble_cuda_index)  # cmake/TumbleBackends.cmake
   if(TUMBLE_PRECISION STREQUAL "mixed" AND tumble_cuda_index GREATER -1)
     set(tumble_law_precision float)
   else()

@@ -97,8 +97,9 @@ for r in jrows:
     # 1e-9: the JSON holds every figure to 17 digits, and entries per
     # particle times particles gives back the entry count to about 1e-16,
     # so only rounding separates the two; a wrong formula is off by percents.
-    # The bytes as written, against the definition recomputed here (an
-    # independent statement of it: a change to either shows as a mismatch).
+    # First the bytes as written against the definition recomputed here (an
+    # independent statement of it: a change to either shows as a mismatch),
+    # then the fraction against those bytes.
     expected_bytes = floor_bytes_per_step(r)
     T.check(abs(r["floor_bytes_per_step"] - expected_bytes) <= 1e-9 * expected_bytes,
             f"{where}: floor bytes per step {r['floor_bytes_per_step']} = the floor's definition ({expected_bytes})")
