@@ -62,6 +62,8 @@ struct Row {
   double build_us = 0, contacts_us = 0, walls_us = 0, pairs_us = 0, integration_us = 0, host_wait_us = 0,
          health_us = 0;
   double builds_per_step = 0, entries_per_particle = 0, bytes_per_particle = 0, grid_mib = 0;
+  int walls = 0;
+  double walls_per_particle = 0;  // walls the contact kernels evaluate per particle (walls/wall_candidates.hpp)
   double copy_bandwidth = 0, floor_bytes = 0, floor_fraction = 0;
 };
 
@@ -134,6 +136,8 @@ Row time_backend(const std::string& backend, const BlenderWorld& world, const Si
   row.walls_us = split.wall_seconds * 1e6;
   row.builds_per_step = o.steps > 0 ? double(builds) / o.steps : 0.0;
   row.entries_per_particle = double(e->neighbour_entries()) / std::max(1, row.particles);
+  row.walls = static_cast<int>(world.model.walls.size());
+  row.walls_per_particle = e->wall_candidates_per_particle();
   row.bytes_per_particle = double(e->device_bytes() - e->wall_grid_bytes()) / std::max(1, row.particles);
   row.grid_mib = e->wall_grid_bytes() / 1048576.0;
   row.copy_bandwidth = copy_bandwidth(backend, std::size_t(256) << 20);
@@ -148,14 +152,15 @@ void print_table(const std::vector<Row>& rows) {
   std::printf(
       "| backend | device | size | list | particles | steps | particle-steps/s | ns/particle-step | list build us/step | "
       "contacts us/step (pairs, walls alone) | integration us/step | host waits us/step | builds/step | "
-      "entries/particle | bytes/particle (+ grids MiB) | copy GB/s | fraction of floor |\n");
-  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+      "entries/particle | walls/particle (of) | bytes/particle (+ grids MiB) | copy GB/s | fraction of floor |\n");
+  std::printf("|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
   for (const Row& r : rows)
-    std::printf("| %s | %s | %s | %s | %d | %ld | %.3g | %.3g | %.1f | %.1f (%.1f, %.1f) | %.1f | %.1f | %.3f | %.2f | %.0f (+ %.1f) | "
-                "%.0f | %.3f |\n",
+    std::printf("| %s | %s | %s | %s | %d | %ld | %.3g | %.3g | %.1f | %.1f (%.1f, %.1f) | %.1f | %.1f | %.3f | %.2f | "
+                "%.2f (%d) | %.0f (+ %.1f) | %.0f | %.3f |\n",
                 r.backend.c_str(), r.device.c_str(), r.size.c_str(), r.list.c_str(), r.particles, r.steps, r.rate,
                 r.ns_per_particle_step, r.build_us, r.contacts_us, r.pairs_us, r.walls_us, r.integration_us,
-                r.host_wait_us, r.builds_per_step, r.entries_per_particle, r.bytes_per_particle, r.grid_mib,
+                r.host_wait_us, r.builds_per_step, r.entries_per_particle, r.walls_per_particle, r.walls,
+                r.bytes_per_particle, r.grid_mib,
                 r.copy_bandwidth / 1e9, r.floor_fraction);
   std::fflush(stdout);
 }
@@ -187,6 +192,8 @@ std::string rows_json(const std::vector<Row>& rows, const BenchOptions& o) {
                            {"health_us_per_step", r.health_us},
                            {"list_builds_per_step", r.builds_per_step},
                            {"entries_per_particle", r.entries_per_particle},
+                           {"walls", r.walls},
+                           {"walls_per_particle", r.walls_per_particle},
                            {"device_bytes_per_particle", r.bytes_per_particle},
                            {"grid_mib", r.grid_mib},
                            {"copy_bandwidth_bytes_per_second", r.copy_bandwidth},

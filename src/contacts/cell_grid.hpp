@@ -45,6 +45,7 @@ class CellGrid {
   using Ints = Kokkos::View<int*, Space>;
 
   CellGridShape shape{};
+  Box box{};            // the particles' bounding box at the last binning
   Ints cell_of;         // cell of each particle
   Ints cell_start;      // n_cells + 1 offsets into cell_particles
   Ints cell_particles;  // particle indices, grouped by cell, ascending in each
@@ -62,7 +63,7 @@ class CellGrid {
   void bin(const ParticleState<Space>& p, double cell_size) {
     const int n = p.n;
     const auto x = p.pos;
-    const Box box = particle_box<Space>(x, n);  // the one wait for the device in a binning
+    box = particle_box<Space>(x, n);  // the one wait for the device in a binning
     const double* lo = box.lo;
     const double* hi = box.hi;
     double size = cell_size;

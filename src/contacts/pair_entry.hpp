@@ -112,11 +112,18 @@ struct PairEntries {
 // 512: 1.49-1.51e7 -> 1.62-1.66e7 particle-steps/s deterministic, 1.36e7
 // -> 1.53e7 atomic (3 to 5 runs each, 2026-12-22, benchmarks/RESULTS.md); chunks
 // of 128 and 2048 gained less. Which thread takes a row never enters a sum,
-// so results are bitwise unchanged. A GPU keeps the plain range policy (not
-// measured there with chunks).
+// so results are bitwise unchanged. A GPU keeps a range policy (not
+// measured there with chunks), bounded to 128 threads a block and 4 blocks
+// an SM, that is at most 128 registers a thread: with the wall candidate
+// masks (walls/wall_candidates.hpp) ptxas gave the one-thread contact
+// kernel 132 registers unbounded (15 warps an SM instead of 16), and its
+// pairs took 121 us a step instead of 100 on the study case (H100,
+// 2026-12-25); bounded, 128 registers with 48 bytes of spill stores, 100 us.
+// (Bounds that force fewer registers were slower, the tighter the slower:
+// seventeenth session, benchmarks/RESULTS.md.)
 template <class Space>
 using RowPolicy = std::conditional_t<runs_on_host<Space>, Kokkos::RangePolicy<Space, Kokkos::Schedule<Kokkos::Dynamic>>,
-                                     Kokkos::RangePolicy<Space>>;
+                                     Kokkos::RangePolicy<Space, Kokkos::LaunchBounds<128, 4>>>;
 template <class Space>
 RowPolicy<Space> row_policy(int n) {
   return runs_on_host<Space> ? RowPolicy<Space>(0, n, Kokkos::ChunkSize(512)) : RowPolicy<Space>(0, n);
@@ -184,8 +191,12 @@ KOKKOS_INLINE_FUNCTION WallSum walls_on_lanes(const Member& m, const WallContact
   const Tags was = walls_of.tags_before(i);
   const Vec3 xi = load3(walls_of.p.pos, i);
   const double r = walls_of.p.pos(i, 3);
+  const unsigned bits = walls_of.mask_of(i);
   Kokkos::parallel_reduce(
-      Kokkos::ThreadVectorRange(m, walls_of.nw), [&](int k, WallSum& part) { walls_of.add_wall(i, k, was, xi, r, part); },
+      Kokkos::ThreadVectorRange(m, walls_of.nw),
+      [&](int k, WallSum& part) {
+        if (walls_of.evaluated(bits, k)) walls_of.add_wall(i, k, was, xi, r, part);
+      },
       total);
   Kokkos::single(Kokkos::PerThread(m), [&]() { walls_of.finish(i, total); });
   return total;

@@ -59,6 +59,8 @@ class Engine {
   virtual std::size_t wall_grid_bytes() const = 0;  // the wall grids alone
   virtual int neighbour_entries() const = 0;  // stored entries: one per pair in a half list, two in a full one
   virtual bool half_list() const = 0;
+  // Walls the contact kernels evaluate per particle, on average (Simulation::wall_candidates_per_particle).
+  virtual double wall_candidates_per_particle() const = 0;
   // (row id, partner id) in list order, global ids.
   virtual std::vector<std::array<std::int64_t, 2>> neighbour_pairs() const = 0;
   virtual ForceProfile profile_forces(int repeats) = 0;

@@ -57,16 +57,18 @@ DeviceMemoryEstimate estimate_device_memory(const Model& model, bool host) {
           : candidates_per_particle * entry + contacts_per_particle * kept;
   // Offsets, counts, kept offsets, row of id, transposed offsets; build positions.
   const double rows = 5 * 4.0 + 24.0;
-  // History slots (walls/wall_forces.hpp), their tags and the drive torque.
-  const double wall_history = std::min(walls, double(wall_history_slots)) * 3 * real + 8.0 + 8.0;
+  // History slots (walls/wall_forces.hpp), their tags, the drive torque and
+  // the wall candidate mask (walls/wall_candidates.hpp).
+  const double wall_history = std::min(walls, double(wall_history_slots)) * 3 * real + 8.0 + 8.0 + 4.0;
   DeviceMemoryEstimate e;
   e.particle_bytes = n * (state + spare * list + rows + wall_history) +
                      (1.0 + spare) * 4096 * 4.0;
   for (const WallInput& w : model.walls) {
     // A band block holds the 5^3 nodes of 4^3 cells at 16 bytes a node, and
-    // each block of the grid has a 4-byte slot.
+    // each block of the grid has a 4-byte slot and a byte of the deep-far
+    // table (walls/walls.hpp).
     const double nodes = static_cast<double>(w.phi.size());
-    e.grid_bytes += nodes * (125.0 / 64.0 * 16.0 + 4.0 / 64.0) + 4.0 * 125.0 * 16.0;
+    e.grid_bytes += nodes * (125.0 / 64.0 * 16.0 + 5.0 / 64.0) + 4.0 * 125.0 * 16.0;
   }
   return e;
 }

@@ -14,6 +14,9 @@ struct StepCounters {
   // Wall contact steps that found every history slot of their particle
   // taken (walls/wall_forces.hpp): their tangential history restarted at zero.
   long wall_history_lost = 0;
+  // Markings of the wall candidate masks (walls/wall_candidates.hpp): one
+  // per list build, and more where the body turned too far for them.
+  long wall_markings = 0;
 };
 
 // Seconds for one evaluation of each force stage, averaged over a few

@@ -20,6 +20,7 @@
 #include "integration/run_figures.hpp"
 #include "model/model.hpp"
 #include "particles/particle_state.hpp"
+#include "walls/wall_candidates.hpp"
 #include "walls/wall_forces.hpp"
 #include "walls/walls.hpp"
 
@@ -48,6 +49,14 @@ class Simulation {
   // tuning knob for a GPU); valid_pair_lanes says which counts are allowed.
   void set_pair_lanes(int lanes);
   int pair_lanes() const { return pair_lanes_; }
+  // Whether the contact kernels evaluate only the walls each particle can
+  // reach while the list lasts (walls/wall_candidates.hpp; on by default).
+  // Either way gives bitwise the same run; only the speed differs
+  // (make_engine reads TUMBLE_WALL_CANDIDATES=0 to compare).
+  void set_wall_candidates(bool on);
+  // Walls in the candidate masks, on average per particle; the case's wall
+  // count when every wall is evaluated (reads the device).
+  double wall_candidates_per_particle() const;
   double time() const { return time_; }
   long step_count() const { return counters_.steps; }
   double dt() const { return model_.dt; }
@@ -68,7 +77,7 @@ class Simulation {
   // Overwrites particle velocities (filling: damp a settling bed), in current order.
   void scale_velocities(double factor);
   // Starts (or changes) the body rotation; the schedule's start_time is absolute.
-  void set_rotation(const RotationSchedule& r) { model_.rotation = r; }
+  void set_rotation(const RotationSchedule& r);
   // Sets the species of every particle from a host array indexed by global id.
   void set_species_by_id(const std::vector<int>& species_of_id);
 
@@ -123,6 +132,8 @@ class Simulation {
   // particle-steps/s on an H100 against 6.80e8 at 1 lane (2026-12-22,
   // benchmarks/RESULTS.md). TUMBLE_PAIR_LANES still selects them.
   int pair_lanes_ = 1;
+  bool wall_candidates_ = true;  // wanted (set_wall_candidates)
+  WallSweep wall_sweep_;         // the masks' angle and reach (walls/wall_candidates.hpp)
   long steps_since_build_ = 0;  // steps run on the current list
   long last_list_steps_ = 0;    // steps the previous list lasted
   double time_ = 0.0;
@@ -132,6 +143,11 @@ class Simulation {
   double upload_particles();
   void upload_walls(double r_max);
   void rebuild(bool reorder);
+  // The wall candidate masks for the current list (build positions) with
+  // the body at `angle`. How rho is had: from the cell grid's box of the
+  // build positions (right after a build), measured from them, or kept.
+  enum class Reach { from_box, measured, kept };
+  void mark_walls(double angle, Reach reach);
   void compute_forces();
   void compute_forces_at(double t);
   int batch_size() const;

@@ -14,9 +14,11 @@ namespace tumble {
 template <class Space>
 class SimulationEngine final : public Engine {
  public:
-  // pair_lanes: 0 keeps the backend's default (Simulation::set_pair_lanes).
-  SimulationEngine(const Model& model, int pair_lanes) : sim_(model) {
+  // pair_lanes: 0 keeps the backend's default (Simulation::set_pair_lanes);
+  // wall_candidates: Simulation::set_wall_candidates.
+  SimulationEngine(const Model& model, int pair_lanes, bool wall_candidates) : sim_(model) {
     if (pair_lanes > 0) sim_.set_pair_lanes(pair_lanes);
+    if (!wall_candidates) sim_.set_wall_candidates(false);
   }
 
   void run_steps(long count) override { sim_.run_steps(count); }
@@ -49,6 +51,7 @@ class SimulationEngine final : public Engine {
   std::size_t device_bytes() const override { return sim_.device_bytes(); }
   std::size_t wall_grid_bytes() const override { return sim_.wall_grid_bytes(); }
   int neighbour_entries() const override { return sim_.neighbour_entries(); }
+  double wall_candidates_per_particle() const override { return sim_.wall_candidates_per_particle(); }
   bool half_list() const override { return sim_.half_list(); }
   std::vector<std::array<std::int64_t, 2>> neighbour_pairs() const override { return sim_.neighbour_pairs(); }
   ForceProfile profile_forces(int repeats) override { return sim_.profile_forces(repeats); }

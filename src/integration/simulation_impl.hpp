@@ -106,6 +106,7 @@ void Simulation<Space>::upload_walls(double r_max) {
   walls_.specs = Kokkos::View<WallSpec*, Space>("tumble::Walls::specs", std::max(1, walls_.count));
   auto specs = Kokkos::create_mirror_view(walls_.specs);
   std::vector<int> slots;
+  std::vector<unsigned char> deep_far;
   std::vector<BandNode> nodes;
   for (int k = 0; k < walls_.count; ++k) {
     WallSpec s = model_.walls[k].spec;
@@ -122,6 +123,8 @@ void Simulation<Space>::upload_walls(double r_max) {
       s.slot_offset = static_cast<long>(slots.size());
       const int first = static_cast<int>(nodes.size() / band_block_nodes);
       for (int slot : band.slot) slots.push_back(slot >= 0 ? slot + first : slot);
+      const std::vector<unsigned char> deep = deep_far_blocks(band, s.containment);
+      deep_far.insert(deep_far.end(), deep.begin(), deep.end());
       nodes.insert(nodes.end(), band.nodes.begin(), band.nodes.end());
     }
     specs(k) = s;
@@ -135,6 +138,11 @@ void Simulation<Space>::upload_walls(double r_max) {
   std::copy(slots.begin(), slots.end(), hs.data());
   std::copy(nodes.begin(), nodes.end(), hn.data());
   Kokkos::deep_copy(walls_.band_slot, hs);
+  walls_.band_deep_far =
+      Kokkos::View<unsigned char*, Space>("tumble::Walls::band_deep_far", std::max<std::size_t>(1, deep_far.size()));
+  auto hd = Kokkos::create_mirror_view(walls_.band_deep_far);
+  std::copy(deep_far.begin(), deep_far.end(), hd.data());
+  Kokkos::deep_copy(walls_.band_deep_far, hd);
   Kokkos::deep_copy(walls_.band_nodes, hn);
 }
 
@@ -206,10 +214,67 @@ void Simulation<Space>::rebuild(bool reorder) {
     ++counters_.reorders;
   }
   list_.build(p_, grid_);
+  mark_walls(model_.rotation.angle_at(time_), Reach::from_box);
   log_.valid = false;  // its rows follow the old list and order until the next force evaluation
   ++counters_.list_builds;
   last_list_steps_ = steps_since_build_;
   steps_since_build_ = 0;
+}
+
+// The margin is the skin: half for the particles' own moves since the
+// build, half for the walls' turn (wall_sweep_.allowance), with a
+// millionth more for the rounding of the distances.
+template <class Space>
+void Simulation<Space>::mark_walls(double angle, Reach reach) {
+  wall_contacts_.use_candidates = false;
+  if (!wall_candidates_ || walls_.count == 0 || walls_.count > max_masked_walls || p_.n == 0) return;
+  const RotationSchedule& r = model_.rotation;
+  BodyMotion body;
+  body.axis = r.axis;
+  body.centre = r.centre;
+  body.rotation = rotation_about(r.axis, angle);
+  if (reach != Reach::kept) {
+    bool turning = false;
+    for (const WallInput& w : model_.walls) turning = turning || w.spec.rotating;
+    // The box's corners bound rho from above without another wait for
+    // the device (the binning already read the box back).
+    wall_sweep_.rho = !turning                 ? 0.0
+                      : reach == Reach::from_box ? box_reach(grid_.box.lo, grid_.box.hi, body)
+                                                 : wall_sweep_reach(list_.x_at_build, p_.n, body);
+  }
+  wall_sweep_.angle = angle;
+  wall_sweep_.allowance = 0.5 * list_.skin;
+  mark_wall_candidates(p_, list_.x_at_build, list_.stale, walls_, wall_contacts_, body, list_.skin * (1.0 + 1e-6));
+  wall_contacts_.use_candidates = true;
+  ++counters_.wall_markings;
+}
+
+template <class Space>
+void Simulation<Space>::set_wall_candidates(bool on) {
+  wall_candidates_ = on;
+  if (list_.built_for(p_.n)) mark_walls(model_.rotation.angle_at(time_), Reach::measured);
+}
+
+// A new schedule turns the body by another law (and maybe about another
+// axis): the masks and their reach are made again for it.
+template <class Space>
+void Simulation<Space>::set_rotation(const RotationSchedule& r) {
+  model_.rotation = r;
+  if (list_.built_for(p_.n)) mark_walls(r.angle_at(time_), Reach::measured);
+}
+
+template <class Space>
+double Simulation<Space>::wall_candidates_per_particle() const {
+  if (!wall_contacts_.use_candidates) return walls_.count;
+  const auto mask = wall_contacts_.candidates;
+  long total = 0;
+  Kokkos::parallel_reduce(
+      "tumble::Walls::count_candidates", Kokkos::RangePolicy<Space>(0, p_.n),
+      KOKKOS_LAMBDA(int i, long& sum) {
+        for (unsigned bits = mask(i); bits != 0; bits &= bits - 1) ++sum;
+      },
+      total);
+  return p_.n > 0 ? static_cast<double>(total) / p_.n : 0.0;
 }
 
 template <class Space>
@@ -238,6 +303,13 @@ void Simulation<Space>::compute_forces() {
 
 template <class Space>
 void Simulation<Space>::compute_forces_at(double t) {
+  // The walls turned too far for the masks since they were made: made
+  // again at this angle (walls/wall_candidates.hpp; skipped on the device
+  // when the list is stale, and then the rebuild makes them).
+  if (wall_contacts_.use_candidates && wall_sweep_.rho > 0.0) {
+    const double angle = model_.rotation.angle_at(t);
+    if (wall_sweep_.sweep_to(angle) > wall_sweep_.allowance) mark_walls(angle, Reach::kept);
+  }
   if (model_.record_contacts) {
     // Sized to the list's capacity and the wall slots, grown with them.
     const std::size_t entries = list_.partners.extent(0), slots = std::size_t(p_.n) * walls_.count;
@@ -399,6 +471,10 @@ void Simulation<Space>::restore(const SimulationCheckpoint& c) {
     throw InputError(std::string("checkpoint: ") + e.what());
   }
   time_ = c.time;
+  // From the restored list's build positions at the restored time: the
+  // masks change no force, so any angle they are made at continues the run
+  // bit for bit.
+  mark_walls(model_.rotation.angle_at(time_), Reach::measured);
   counters_.steps = c.step;
   log_.valid = false;  // the forces came from the file, not from an evaluation here
 }
@@ -583,7 +659,7 @@ double Simulation<Space>::max_overlap() const {
 
 template <class Space>
 std::size_t Simulation<Space>::wall_grid_bytes() const {
-  return walls_.band_slot.extent(0) * sizeof(int) + walls_.band_nodes.extent(0) * sizeof(BandNode);
+  return walls_.band_slot.extent(0) * (sizeof(int) + sizeof(unsigned char)) + walls_.band_nodes.extent(0) * sizeof(BandNode);
 }
 
 template <class Space>

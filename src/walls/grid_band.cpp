@@ -61,4 +61,24 @@ GridBand build_grid_band(const geometry::GridShape& g, const std::vector<double>
   return band;
 }
 
+std::vector<unsigned char> deep_far_blocks(const GridBand& band, bool containment) {
+  const int* nb = band.blocks;
+  std::vector<unsigned char> deep(band.slot.size(), 0);
+  auto index = [&](int i, int j, int k) { return i + static_cast<std::size_t>(nb[0]) * (j + static_cast<std::size_t>(nb[1]) * k); };
+  for (int k = 0; k < nb[2]; ++k)
+    for (int j = 0; j < nb[1]; ++j)
+      for (int i = 0; i < nb[0]; ++i) {
+        bool far = true;
+        for (int dk = -1; dk <= 1 && far; ++dk)
+          for (int dj = -1; dj <= 1 && far; ++dj)
+            for (int di = -1; di <= 1 && far; ++di) {
+              const int q[3] = {i + di, j + dj, k + dk};
+              const bool in_box = q[0] >= 0 && q[0] < nb[0] && q[1] >= 0 && q[1] < nb[1] && q[2] >= 0 && q[2] < nb[2];
+              far = in_box ? band.slot[index(q[0], q[1], q[2])] == band_far : !containment;
+            }
+        deep[index(i, j, k)] = far ? 1 : 0;
+      }
+  return deep;
+}
+
 }  // namespace tumble

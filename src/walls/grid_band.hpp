@@ -71,6 +71,11 @@ struct GridBand {
   std::vector<BandNode> nodes;  // band_block_nodes per kept block
 };
 
+// Per block of `band` (index as GridBand::slot): 1 when the block and its
+// 26 neighbours are all marked far, a neighbour beyond the node box
+// counting as far unless the grid contains (leaving it is an escape).
+std::vector<unsigned char> deep_far_blocks(const GridBand& band, bool containment);
+
 // The band of a grid (node values and xyz-interleaved gradients in double,
 // rounded to float here) that keeps every block a particle of radius up to
 // `band_width` can touch the wall from. Throws InputError for sizes that do

@@ -71,6 +71,11 @@ struct WallContacts {
   // summed, the torque the drive must supply to keep the body turning
   // (the particles push back on the walls with the opposite torque).
   Kokkos::View<double*, Space> drive;
+  // Per particle, the walls it may touch while the list lasts (one bit a
+  // wall, walls/wall_candidates.hpp); read by the kernels only when
+  // `use_candidates` (set by the Simulation while the masks are valid).
+  Kokkos::View<unsigned*, Space> candidates;
+  bool use_candidates = false;
 
   // Sized for n particles and `walls` walls (at most max_walls: the
   // simulation refuses more), every slot free.
@@ -79,6 +84,8 @@ struct WallContacts {
     history = History("tumble::Walls::history", std::max<std::size_t>(1, std::size_t(n) * slot_count));
     tags = Kokkos::View<Tags*, Space>("tumble::Walls::slot_tags", std::max(1, n));
     drive = Kokkos::View<double*, Space>("tumble::Walls::drive_torque", std::max(1, n));
+    candidates = Kokkos::View<unsigned*, Space>("tumble::Walls::candidates", std::max(1, n));
+    use_candidates = false;
     escape = Kokkos::View<long long, Space>("tumble::Walls::escape");
     lost = Kokkos::View<unsigned long long, Space>("tumble::Walls::lost");
     reset_escape();
@@ -86,7 +93,7 @@ struct WallContacts {
   void reset_escape() { Kokkos::deep_copy(escape, no_escape); }
   std::size_t bytes() const {
     return history.extent(0) * 3 * sizeof(StateReal) + tags.extent(0) * sizeof(Tags) +
-           drive.extent(0) * sizeof(double);
+           drive.extent(0) * sizeof(double) + candidates.extent(0) * sizeof(unsigned);
   }
   long lost_count() const {
     unsigned long long l = 0;
@@ -195,17 +202,29 @@ struct WallContactSum {
   Kokkos::View<laws::PairParams*, Space> params;
   Kokkos::View<long long, Space> escape;
   Kokkos::View<double*, Space> drive;
+  Kokkos::View<unsigned*, Space> candidates;
   ContactLogView<Space> log;  // per slot i * nw + k (contacts/contact_log.hpp); empty: not kept
   BodyMotion body;
   double dt;
   int nw, nwm, ns;  // walls, wall materials, history slots per particle
+  // Only the walls of a particle's candidate mask are evaluated (the
+  // others cannot touch it, walls/wall_candidates.hpp); a kept log needs
+  // every wall's row, so it evaluates all.
+  bool masked;
 
   WallContactSum(const ParticleState<Space>& state, const WallSet<Space>& walls, const WallContacts<Space>& contacts,
                  const BodyMotion& motion, double step, const ContactLogView<Space>& wall_log = {})
       : p(state), specs(walls.specs), band_slot(walls.band_slot), band_nodes(walls.band_nodes),
         hist(contacts.history), tags(contacts.tags), lost(contacts.lost), params(contacts.params),
-        escape(contacts.escape), drive(contacts.drive), log(wall_log), body(motion), dt(step), nw(walls.count),
-        nwm(contacts.wall_materials), ns(contacts.slot_count) {}
+        escape(contacts.escape), drive(contacts.drive), candidates(contacts.candidates), log(wall_log), body(motion),
+        dt(step), nw(walls.count), nwm(contacts.wall_materials), ns(contacts.slot_count),
+        masked(contacts.use_candidates && wall_log.extent(0) == 0 && walls.count <= 32) {}
+
+  // Particle i's walls to evaluate: its mask, or every bit; wall k is
+  // evaluated when evaluated(mask_of(i), k) (beyond the 32 bits, only in an
+  // unmasked case, always).
+  KOKKOS_INLINE_FUNCTION unsigned mask_of(int i) const { return masked ? candidates(i) : ~0u; }
+  KOKKOS_INLINE_FUNCTION static bool evaluated(unsigned bits, int k) { return k >= 32 || ((bits >> k) & 1u) != 0; }
 
   // The slot of particle i that holds wall k's history in the tags `was`
   // (read once per particle, before its walls), or -1.
@@ -248,13 +267,20 @@ struct WallContactSum {
   // Particle i's slot tags, read once before its walls are evaluated.
   KOKKOS_INLINE_FUNCTION Tags tags_before(int i) const { return tags(i); }
 
-  // Every wall of particle i, in order.
+  // Every wall of particle i, in order (with masks, its candidates in
+  // order: the others would add nothing). One loop for both, so that
+  // add_wall is inlined once (two copies cost the GPU's contact kernel four
+  // registers, ptxas).
   KOKKOS_INLINE_FUNCTION WallSum operator()(int i) const {
     WallSum sum;
-    const Tags was = tags_before(i);
-    const Vec3 xi = load3(p.pos, i);
-    const double r = p.pos(i, 3);
-    for (int k = 0; k < nw; ++k) add_wall(i, k, was, xi, r, sum);
+    const unsigned bits = mask_of(i);
+    if (bits != 0) {
+      const Tags was = tags_before(i);
+      const Vec3 xi = load3(p.pos, i);
+      const double r = p.pos(i, 3);
+      for (int k = 0; k < nw; ++k)
+        if (evaluated(bits, k)) add_wall(i, k, was, xi, r, sum);
+    }
     finish(i, sum);
     return sum;
   }

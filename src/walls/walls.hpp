@@ -21,6 +21,10 @@ struct WallSet {
   // far below any overlap.
   Kokkos::View<int*, Space> band_slot;
   Kokkos::View<BandNode*, Space> band_nodes;
+  // Per block slot (same index): 1 when the block and its 26 neighbours
+  // are all far, or outside a grid that does not contain (no point within
+  // one block side of the block can touch the wall; walls/wall_candidates).
+  Kokkos::View<unsigned char*, Space> band_deep_far;
   int count = 0;
 };
 

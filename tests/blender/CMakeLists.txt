@@ -2,7 +2,7 @@
 # plain headers, Kokkos and integration/simulation.hpp. The tote they use
 # comes from host-only helpers in tests/support (grid_wall_test samples its
 # grid; exact_containment_test judges containment with the exact solids).
-target_sources(tumble_tests PRIVATE grid_wall_test.cpp grid_band_test.cpp exact_containment_test.cpp)
+target_sources(tumble_tests PRIVATE grid_wall_test.cpp grid_band_test.cpp exact_containment_test.cpp wall_candidates_test.cpp)
 # Host-only (toml++, Eigen): the blender tests that start from a case file,
 # run on every enabled backend through make_engine, and the support files
 # that build the tote from the geometry library.

@@ -12,6 +12,7 @@
 //  - sizes that do not match the shape are refused.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <random>
@@ -154,4 +155,47 @@ TEST_CASE("a narrow band is refused for sizes that do not match its grid", "[ble
   CHECK_THROWS_AS(build_grid_band(w.spec.grid, short_phi, w.grad, band_width), InputError);
   CHECK_THROWS_AS(build_grid_band(w.spec.grid, w.phi, w.phi, band_width), InputError);
   CHECK_THROWS_AS(build_grid_band(w.spec.grid, w.phi, w.grad, -1.0), InputError);
+}
+
+// The deep-far table (walls/wall_candidates.hpp): a block marked deep-far
+// has every float node of itself and its 26 neighbours (every node within
+// one block side) above the band width, read from the grid's own values,
+// not from the band's marks; in a containing grid no deep-far block
+// touches the node box's faces. Many blocks are deep-far in the tote.
+TEST_CASE("a deep-far block has no node nearer the wall than the band width within a block side", "[blender]") {
+  const WallInput& w = test::tote_grid_wall();
+  const geometry::GridShape& g = w.spec.grid;
+  const GridBand band = build_grid_band(g, w.phi, w.grad, band_width);
+  for (bool containment : {false, true}) {
+    INFO("containment " << containment);
+    const std::vector<unsigned char> deep = deep_far_blocks(band, containment);
+    REQUIRE(deep.size() == band.slot.size());
+    long marked = 0;
+    for (int bk = 0; bk < band.blocks[2]; ++bk)
+      for (int bj = 0; bj < band.blocks[1]; ++bj)
+        for (int bi = 0; bi < band.blocks[0]; ++bi) {
+          const std::size_t b = bi + std::size_t(band.blocks[0]) * (bj + std::size_t(band.blocks[1]) * bk);
+          if (!deep[b]) continue;
+          ++marked;
+          const int q[3] = {bi, bj, bk};
+          int lo[3], hi[3];
+          for (int a = 0; a < 3; ++a) {
+            lo[a] = std::max(0, band_block_cells * (q[a] - 1));
+            hi[a] = std::min(g.n[a] - 1, band_block_cells * (q[a] + 2));
+            if (containment) {
+              CHECK(q[a] > 0);
+              CHECK(q[a] < band.blocks[a] - 1);
+            }
+          }
+          bool far = true;
+          for (int k = lo[2]; k <= hi[2] && far; ++k)
+            for (int j = lo[1]; j <= hi[1] && far; ++j)
+              for (int i = lo[0]; i <= hi[0] && far; ++i)
+                far = static_cast<float>(w.phi[geometry::grid_node_index(g, i, j, k)]) > band_width;
+          INFO("block " << bi << " " << bj << " " << bk);
+          REQUIRE(far);
+        }
+    CAPTURE(marked, deep.size());
+    CHECK(marked > 0.05 * deep.size());
+  }
 }

@@ -87,6 +87,10 @@ for r in jrows:
     # The CPU backends default to the half list, a GPU to the full one (model/accumulation.hpp).
     T.check(r["list"] == ("full" if r["backend"] == "cuda" else "half"), f"{where}: list layout {r['list']}")
     T.check(r["entries_per_particle"] > 0, f"{where}: list entries per particle {r['entries_per_particle']}")
+    # The walls the kernels evaluate per particle (walls/wall_candidates.hpp):
+    # a bed this small lies against the walls, so some, and at most all.
+    T.check(r["walls"] > 0 and 0 < r["walls_per_particle"] <= r["walls"],
+            f"{where}: walls per particle {r['walls_per_particle']} of {r['walls']}")
     T.check(r["device_bytes_per_particle"] > 0, f"{where}: bytes per particle")
     T.check(r["copy_bandwidth_bytes_per_second"] > 0, f"{where}: copy bandwidth")
     # The floor's time over the measured step time. Not bounded by 1: the
