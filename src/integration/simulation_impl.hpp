@@ -227,7 +227,7 @@ void Simulation<Space>::rebuild(bool reorder) {
 template <class Space>
 void Simulation<Space>::mark_walls(double angle, Reach reach) {
   wall_contacts_.use_candidates = false;
-  if (!wall_candidates_ || walls_.count == 0 || walls_.count > max_masked_walls || p_.n == 0) return;
+  if (!wall_candidates_ || walls_.count == 0 || walls_.count > WallContacts<Space>::max_masked_walls || p_.n == 0) return;
   const RotationSchedule& r = model_.rotation;
   BodyMotion body;
   body.axis = r.axis;

@@ -3,8 +3,9 @@
 // kernels evaluate only those walls instead of every wall for every
 // particle at every step. Why: in the study's tote (10 face planes and the
 // baffle) most particles lie inside the bed and touch no wall, yet each
-// evaluated all 11 walls a step; the walls took about 20 us of the contact
-// kernel's 118 us a step on an H100 (benchmarks/RESULTS.md).
+// evaluated all 11 walls a step. With the masks a bead evaluates 1.04 of
+// them, the contact kernel took 114 us a step instead of 119, and the study
+// case ran 4-6 % faster in double (H200, 2026-12-25, benchmarks/RESULTS.md).
 //
 // Exact, not approximate: wall k is left out for particle i only when no
 // position the particle and the wall can reach before the next rebuild
@@ -51,8 +52,6 @@
 #include "walls/walls.hpp"
 
 namespace tumble {
-
-inline constexpr int max_masked_walls = 32;
 
 // What the run loop keeps about the masks (WallContacts::candidates hold
 // them): the body angle they were made at, the reach rho, and how far the
@@ -114,7 +113,8 @@ inline double box_reach(const double lo[3], const double hi[3], const BodyMotion
 // x0 with the body at `body`, and frees the history slots of the walls left
 // out. `margin` as above. Does nothing once `stale` is set: a step of the
 // batch found the list stale, the positions may be past the bound, and the
-// rebuild marks them anew. Only for cases of at most max_masked_walls walls.
+// rebuild marks them anew. Only for cases of at most
+// WallContacts::max_masked_walls walls.
 template <class Space>
 void mark_wall_candidates(const ParticleState<Space>& p, const Kokkos::View<double* [3], Kokkos::LayoutRight, Space>& x0,
                           const Kokkos::View<int, Space>& stale, const WallSet<Space>& walls,

@@ -76,6 +76,7 @@ struct WallContacts {
   // `use_candidates` (set by the Simulation while the masks are valid).
   Kokkos::View<unsigned*, Space> candidates;
   bool use_candidates = false;
+  static constexpr int max_masked_walls = 32;  // bits of a mask: a case with more walls evaluates every wall
 
   // Sized for n particles and `walls` walls (at most max_walls: the
   // simulation refuses more), every slot free.
@@ -218,11 +219,11 @@ struct WallContactSum {
         hist(contacts.history), tags(contacts.tags), lost(contacts.lost), params(contacts.params),
         escape(contacts.escape), drive(contacts.drive), candidates(contacts.candidates), log(wall_log), body(motion),
         dt(step), nw(walls.count), nwm(contacts.wall_materials), ns(contacts.slot_count),
-        masked(contacts.use_candidates && wall_log.extent(0) == 0 && walls.count <= 32) {}
+        masked(contacts.use_candidates && wall_log.extent(0) == 0 && walls.count <= WallContacts<Space>::max_masked_walls) {}
 
   // Particle i's walls to evaluate: its mask, or every bit; wall k is
-  // evaluated when evaluated(mask_of(i), k) (beyond the 32 bits, only in an
-  // unmasked case, always).
+  // evaluated when evaluated(mask_of(i), k) (beyond the mask's 32 bits,
+  // only in an unmasked case, always).
   KOKKOS_INLINE_FUNCTION unsigned mask_of(int i) const { return masked ? candidates(i) : ~0u; }
   KOKKOS_INLINE_FUNCTION static bool evaluated(unsigned bits, int k) { return k >= 32 || ((bits >> k) & 1u) != 0; }
 
@@ -269,8 +270,9 @@ struct WallContactSum {
 
   // Every wall of particle i, in order (with masks, its candidates in
   // order: the others would add nothing). One loop for both, so that
-  // add_wall is inlined once (two copies cost the GPU's contact kernel four
-  // registers, ptxas).
+  // add_wall is inlined once. (With the masks ptxas gives the GPU's contact
+  // kernel 132 registers either way; contacts/pair_entry.hpp's RowPolicy
+  // bounds it to 128.)
   KOKKOS_INLINE_FUNCTION WallSum operator()(int i) const {
     WallSum sum;
     const unsigned bits = mask_of(i);

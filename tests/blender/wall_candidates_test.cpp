@@ -159,3 +159,18 @@ TEMPLATE_LIST_TEST_CASE("a paddle sweeping onto beads at rest is caught by re-ma
   for (int i = 0; i < h.n; ++i) fastest = std::max(fastest, std::hypot(h.v[3 * i], h.v[3 * i + 1]));
   CHECK(fastest > 0.05);
 }
+
+// A case with more walls than a mask has bits evaluates every wall.
+TEMPLATE_LIST_TEST_CASE("a case of more than 32 walls evaluates every wall", "[blender]", tumble::EnabledBackends) {
+  const double r = 0.005;
+  Model model = test::one_material_model(test::soft_glass(), 0.3);
+  model.dt = 2e-5;
+  model.walls = {test::plane({0, 0, 0}, {0, 0, 1}, "floor")};
+  for (int k = 0; k < 32; ++k) model.walls.push_back(test::plane({0, 0, 1.0 + k}, {0, 0, -1}, "far ceiling"));
+  for (int k = 0; k < 4; ++k) model.particles.push_back(test::sphere({0.03 * k, 0, r + 0.001}, {0, 0, 0}, r));
+  Simulation<TestType> sim(model);
+  sim.run_steps(200);
+  CHECK(sim.wall_candidates_per_particle() == 33.0);
+  const HostParticles h = sim.download();
+  for (int i = 0; i < h.n; ++i) CHECK(h.x[3 * i + 2] < r + 0.001);  // falling towards the floor, none held up
+}
