@@ -12,7 +12,8 @@
 //    masks made at the start would leave the paddle out and it would pass
 //    through them.
 // And the masks do leave walls out: in the planes tote a bead is tested
-// against a few of the 16 walls, not all of them.
+// against a few of the 16 walls, not all of them; a case of more walls than
+// a mask has bits evaluates them all.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -27,10 +28,10 @@ using namespace tumble;
 
 namespace {
 
+// The particles of two runs, bitwise.
 template <class Space>
-void require_same_state(const Simulation<Space>& a, const Simulation<Space>& b) {
+void require_same_particles(const Simulation<Space>& a, const Simulation<Space>& b) {
   REQUIRE(a.step_count() == b.step_count());
-  REQUIRE(a.counters().list_builds == b.counters().list_builds);
   const HostParticles x = a.download(), y = b.download();
   REQUIRE(x.id == y.id);
   CHECK(x.x == y.x);
@@ -38,6 +39,13 @@ void require_same_state(const Simulation<Space>& a, const Simulation<Space>& b) 
   CHECK(x.w == y.w);
   CHECK(x.force == y.force);
   CHECK(x.torque == y.torque);
+}
+
+// Two runs from the same start, bitwise: particles, list builds, drive.
+template <class Space>
+void require_same_state(const Simulation<Space>& a, const Simulation<Space>& b) {
+  REQUIRE(a.counters().list_builds == b.counters().list_builds);
+  require_same_particles(a, b);
   CHECK(a.drive_torque() == b.drive_torque());
 }
 
@@ -116,12 +124,7 @@ TEMPLATE_LIST_TEST_CASE("with wall candidate masks a restored run continues bit 
   first.run_steps(settle + part);
   second.restore(first.checkpoint());
   second.run_steps(part);
-  const HostParticles a = whole.download(), b = second.download();
-  REQUIRE(a.id == b.id);
-  CHECK(a.x == b.x);
-  CHECK(a.v == b.v);
-  CHECK(a.w == b.w);
-  CHECK(a.force == b.force);
+  require_same_particles(whole, second);
 }
 
 TEMPLATE_LIST_TEST_CASE("a paddle sweeping onto beads at rest is caught by re-marking the masks", "[blender]",
