@@ -134,6 +134,7 @@ class Simulation {
   int pair_lanes_ = 1;
   bool wall_candidates_ = true;  // wanted (set_wall_candidates)
   WallSweep wall_sweep_;         // the masks' angle and reach (walls/wall_candidates.hpp)
+  bool walls_unmarked_ = false;  // masks to be made at the next force evaluation (mark_walls_later)
   long steps_since_build_ = 0;  // steps run on the current list
   long last_list_steps_ = 0;    // steps the previous list lasted
   double time_ = 0.0;
@@ -148,6 +149,7 @@ class Simulation {
   // build positions (right after a build), measured from them, or kept.
   enum class Reach { from_box, measured, kept };
   void mark_walls(double angle, Reach reach);
+  void mark_walls_later();
   void compute_forces();
   void compute_forces_at(double t);
   int batch_size() const;

@@ -227,6 +227,7 @@ void Simulation<Space>::rebuild(bool reorder) {
 template <class Space>
 void Simulation<Space>::mark_walls(double angle, Reach reach) {
   wall_contacts_.use_candidates = false;
+  walls_unmarked_ = false;
   if (!wall_candidates_ || walls_.count == 0 || walls_.count > WallContacts<Space>::max_masked_walls || p_.n == 0) return;
   const RotationSchedule& r = model_.rotation;
   BodyMotion body;
@@ -249,10 +250,21 @@ void Simulation<Space>::mark_walls(double angle, Reach reach) {
   ++counters_.wall_markings;
 }
 
+// Masks made later, at the next force evaluation, from the angle it turns
+// the body to: a mark frees the slots of the walls it leaves out, which is
+// right only at an angle the forces are then evaluated at (a new schedule
+// may put the body at another angle now: a resumed run restores its state
+// before it sets its rotation again). Until then every wall is evaluated.
+template <class Space>
+void Simulation<Space>::mark_walls_later() {
+  wall_contacts_.use_candidates = false;
+  walls_unmarked_ = true;
+}
+
 template <class Space>
 void Simulation<Space>::set_wall_candidates(bool on) {
   wall_candidates_ = on;
-  if (list_.built_for(p_.n)) mark_walls(model_.rotation.angle_at(time_), Reach::measured);
+  mark_walls_later();
 }
 
 // A new schedule turns the body by another law (and maybe about another
@@ -260,7 +272,7 @@ void Simulation<Space>::set_wall_candidates(bool on) {
 template <class Space>
 void Simulation<Space>::set_rotation(const RotationSchedule& r) {
   model_.rotation = r;
-  if (list_.built_for(p_.n)) mark_walls(r.angle_at(time_), Reach::measured);
+  mark_walls_later();
 }
 
 template <class Space>
@@ -306,7 +318,9 @@ void Simulation<Space>::compute_forces_at(double t) {
   // The walls turned too far for the masks since they were made: made
   // again at this angle (walls/wall_candidates.hpp; skipped on the device
   // when the list is stale, and then the rebuild makes them).
-  if (wall_contacts_.use_candidates && wall_sweep_.rho > 0.0) {
+  if (walls_unmarked_) {
+    mark_walls(model_.rotation.angle_at(t), Reach::measured);
+  } else if (wall_contacts_.use_candidates && wall_sweep_.rho > 0.0) {
     const double angle = model_.rotation.angle_at(t);
     if (wall_sweep_.sweep_to(angle) > wall_sweep_.allowance) mark_walls(angle, Reach::kept);
   }
@@ -471,10 +485,10 @@ void Simulation<Space>::restore(const SimulationCheckpoint& c) {
     throw InputError(std::string("checkpoint: ") + e.what());
   }
   time_ = c.time;
-  // From the restored list's build positions at the restored time: the
-  // masks change no force, so any angle they are made at continues the run
-  // bit for bit.
-  mark_walls(model_.rotation.angle_at(time_), Reach::measured);
+  // From the restored list's build positions at the next evaluation's
+  // angle: the masks change no force, so wherever they are made the run
+  // continues bit for bit.
+  mark_walls_later();
   counters_.steps = c.step;
   log_.valid = false;  // the forces came from the file, not from an evaluation here
 }

@@ -4,7 +4,10 @@
 //  - in the rotating tote with its grid walls (the vessel, a containment
 //    grid, and the baffle) and with the vessel's 10 face planes and the
 //    baffle's box and cylinder solids, through the settling and the ramp;
-//  - after a checkpoint and restore in the middle of the rotation;
+//  - after a checkpoint and restore in the middle of the rotation, the
+//    rotation set after the restore as a resumed run sets it (the masks
+//    are made at the next force evaluation's angle, not at the angle the
+//    schedule in force during the restore gave);
 //  - where a wall sweeps towards beads at rest (a paddle turning about the
 //    z axis through beads lying on a floor), which only the re-marking
 //    after a turn catches: the beads do not move, so the list is not
@@ -109,8 +112,10 @@ TEMPLATE_LIST_TEST_CASE("wall candidate masks give bitwise the run that evaluate
 TEMPLATE_LIST_TEST_CASE("with wall candidate masks a restored run continues bit for bit", "[blender]",
                         tumble::EnabledBackends) {
   test::ToteWorld world = test::tote_world(300, 0.010, true, 60.0, 0.0025);
-  world.model.walls = test::tote_plane_walls();
-  for (WallInput& w : test::baffle_solid_walls()) world.model.walls.push_back(w);
+  if (GENERATE(0, 1) == 1) {
+    world.model.walls = test::tote_plane_walls();
+    for (WallInput& w : test::baffle_solid_walls()) world.model.walls.push_back(w);
+  }
   Simulation<TestType> whole(world.model), first(world.model), second(world.model);
   const long settle = static_cast<long>(0.1 / whole.dt());
   RotationSchedule r = world.model.rotation;
@@ -118,11 +123,13 @@ TEMPLATE_LIST_TEST_CASE("with wall candidate masks a restored run continues bit 
   r.start_time = settle * whole.dt();
   whole.set_rotation(r);
   first.set_rotation(r);
-  second.set_rotation(r);
   const long part = static_cast<long>(0.25 / whole.dt());
   whole.run_steps(settle + 2 * part);
   first.run_steps(settle + part);
+  // As `tumble run --resume` does: the state first, with the case's
+  // schedule (not turning), then the rotation.
   second.restore(first.checkpoint());
+  second.set_rotation(r);
   second.run_steps(part);
   require_same_particles(whole, second);
 }
