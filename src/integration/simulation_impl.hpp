@@ -315,9 +315,10 @@ void Simulation<Space>::compute_forces() {
 
 template <class Space>
 void Simulation<Space>::compute_forces_at(double t) {
-  // The walls turned too far for the masks since they were made: made
-  // again at this angle (walls/wall_candidates.hpp; skipped on the device
-  // when the list is stale, and then the rebuild makes them).
+  // The masks, when none were made since a restore or a new schedule, or
+  // when the walls turned too far for them since they were made: made at
+  // this angle (walls/wall_candidates.hpp; skipped on the device when the
+  // list is stale, and then the rebuild makes them).
   if (walls_unmarked_) {
     mark_walls(model_.rotation.angle_at(t), Reach::measured);
   } else if (wall_contacts_.use_candidates && wall_sweep_.rho > 0.0) {
