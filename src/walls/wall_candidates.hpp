@@ -34,8 +34,10 @@
 // are smaller than the margin is always a candidate). A wall
 // left out would have given no force and no escape, and releases its
 // history slot here, as its first evaluation would have: the forces are
-// bitwise those of evaluating every wall, and a resumed run, which marks
-// the masks at its own start, continues bit for bit
+// bitwise those of evaluating every wall, and a resumed run, which makes
+// its masks at its first force evaluation (after it has set its rotation
+// again: freeing slots is right only at an angle the forces are then
+// evaluated at), continues bit for bit
 // (tests/blender/wall_candidates_test).
 //
 // One bit per wall in an unsigned word: a case with more than 32 walls
