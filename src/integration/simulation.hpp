@@ -134,6 +134,7 @@ class Simulation {
   int pair_lanes_ = 1;
   bool wall_candidates_ = true;  // wanted (set_wall_candidates)
   WallSweep wall_sweep_;         // the masks' angle and reach (walls/wall_candidates.hpp)
+  bool walls_turn_ = false;      // some wall turns with the body (set with the walls)
   bool walls_unmarked_ = false;  // masks to be made at the next force evaluation (mark_walls_later)
   long steps_since_build_ = 0;  // steps run on the current list
   long last_list_steps_ = 0;    // steps the previous list lasted

@@ -108,8 +108,10 @@ void Simulation<Space>::upload_walls(double r_max) {
   std::vector<int> slots;
   std::vector<unsigned char> deep_far;
   std::vector<BandNode> nodes;
+  walls_turn_ = false;
   for (int k = 0; k < walls_.count; ++k) {
     WallSpec s = model_.walls[k].spec;
+    walls_turn_ = walls_turn_ || s.rotating;
     if (s.material < 0 || s.material >= nwm) throw InputError("wall '" + model_.walls[k].name + "': unknown material");
     if (s.kind == WallKind::grid) {
       const auto& w = model_.walls[k];
@@ -235,11 +237,9 @@ void Simulation<Space>::mark_walls(double angle, Reach reach) {
   body.centre = r.centre;
   body.rotation = rotation_about(r.axis, angle);
   if (reach != Reach::kept) {
-    bool turning = false;
-    for (const WallInput& w : model_.walls) turning = turning || w.spec.rotating;
     // The box's corners bound rho from above without another wait for
     // the device (the binning already read the box back).
-    wall_sweep_.rho = !turning                 ? 0.0
+    wall_sweep_.rho = !walls_turn_             ? 0.0
                       : reach == Reach::from_box ? box_reach(grid_.box.lo, grid_.box.hi, body)
                                                  : wall_sweep_reach(list_.x_at_build, p_.n, body);
   }

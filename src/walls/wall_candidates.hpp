@@ -98,15 +98,19 @@ KOKKOS_INLINE_FUNCTION bool wall_within_reach(const WallSpec& w, const Kokkos::V
   return deep_far(w.slot_offset + band_block_of(w.blocks, cell)) == 0;
 }
 
+// The distance of x from the rotation axis of `body`.
+KOKKOS_INLINE_FUNCTION double distance_from_axis(Vec3 x, const BodyMotion& body) {
+  const Vec3 d = x - body.centre;
+  return norm(d - dot(d, body.axis) * body.axis);
+}
+
 // The largest distance from the rotation axis of a point in the box
 // [lo, hi]: at a corner (the distance from a line is convex). Bounds rho
 // from the particles' box, which the cell grid measured at the build.
 inline double box_reach(const double lo[3], const double hi[3], const BodyMotion& body) {
   double far = 0.0;
   for (int c = 0; c < 8; ++c) {
-    const Vec3 x{(c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1], (c & 4) ? hi[2] : lo[2]};
-    const Vec3 d = x - body.centre;
-    far = std::fmax(far, norm(d - dot(d, body.axis) * body.axis));
+    far = std::fmax(far, distance_from_axis({(c & 1) ? hi[0] : lo[0], (c & 2) ? hi[1] : lo[1], (c & 4) ? hi[2] : lo[2]}, body));
   }
   return far;
 }
@@ -157,8 +161,7 @@ double wall_sweep_reach(const Kokkos::View<double* [3], Kokkos::LayoutRight, Spa
   Kokkos::parallel_reduce(
       "tumble::Walls::sweep_reach", Kokkos::RangePolicy<Space>(0, n),
       KOKKOS_LAMBDA(int i, double& far) {
-        const Vec3 d = Vec3{x0(i, 0), x0(i, 1), x0(i, 2)} - body.centre;
-        far = std::fmax(far, norm(d - dot(d, body.axis) * body.axis));
+        far = std::fmax(far, distance_from_axis({x0(i, 0), x0(i, 1), x0(i, 2)}, body));
       },
       Kokkos::Max<double>(rho));
   return std::fmax(rho, 0.0);  // the reduction starts from the lowest double

@@ -196,6 +196,6 @@ TEST_CASE("a deep-far block has no node nearer the wall than the band width with
           REQUIRE(far);
         }
     CAPTURE(marked, deep.size());
-    CHECK(marked > 0.05 * deep.size());
+    CHECK(marked > 0.05 * deep.size());  // the vessel's inside, away from its walls: measured 18 928 blocks
   }
 }

@@ -95,15 +95,19 @@ TEMPLATE_LIST_TEST_CASE("wall candidate masks give bitwise the run that evaluate
     {
       INFO("grid vessel and baffle");
       const double walls = compare_tote<TestType>(grids, mode, 0.25);
-      CHECK(walls <= 2.0);
+      // Some beads lie deep enough in the thin bed to leave a grid out
+      // (measured 1.86 of the 2 walls, OpenMP and Serial, 2026-12-25).
+      CAPTURE(walls);
+      CHECK(walls < 2.0);
     }
     {
       INFO("vessel planes and baffle solids");
       const double walls = compare_tote<TestType>(solids, mode, 0.25);
       CAPTURE(walls);
       // Beads lie on the floor and against a wall or two; the mean must be
-      // far below the 16 walls of the case.
-      CHECK(walls > 0.5);
+      // far below the 16 walls of the case (measured 0.52, OpenMP and
+      // Serial, 2026-12-25; more than 0 shows the walls are still tested).
+      CHECK(walls > 0.25);
       CHECK(walls < 4.0);
     }
   }
@@ -158,6 +162,9 @@ TEMPLATE_LIST_TEST_CASE("a paddle sweeping onto beads at rest is caught by re-ma
   masked.run_steps(before);
   every.run_steps(before);
   require_same_state(masked, every);
+  // In 0.025 s the paddle turns 0.05 rad, 5.5 mm at the outer bead (0.11
+  // m off the axis) against the masks' 1 mm allowance: 5 re-markings at
+  // least besides the build.
   CHECK(masked.counters().list_builds == 1);
   CHECK(masked.counters().wall_markings >= 5);
   // Then it reaches them and pushes them round.
@@ -167,7 +174,7 @@ TEMPLATE_LIST_TEST_CASE("a paddle sweeping onto beads at rest is caught by re-ma
   const HostParticles h = masked.download();
   double fastest = 0.0;
   for (int i = 0; i < h.n; ++i) fastest = std::max(fastest, std::hypot(h.v[3 * i], h.v[3 * i + 1]));
-  CHECK(fastest > 0.05);
+  CHECK(fastest > 0.05);  // the paddle moves at omega r = 0.10 to 0.22 m/s where the beads are
 }
 
 // A case with more walls than a mask has bits evaluates every wall.
