@@ -23,6 +23,7 @@
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <stdexcept>
 #include <string>
@@ -115,6 +116,16 @@ class NeighbourList {
   // partner_offsets(j + 1)), ascending; results holds each entry's share.
   Ints partner_offsets, partner_entries;
   Results results;
+  // Which entries of row i may hold a history (contacts/pair_entry.hpp,
+  // TouchBits): bit r for the row's entry r < 32; an entry with its bit
+  // clear holds a zero history (and, in a half list, zero results), so the
+  // contact kernel neither writes zeros over it nor reads it. Entries past
+  // the 32nd are always taken as holding one. Valid only while
+  // `touched_known`: the kernels that keep the bits set it; a build, a
+  // restore and any other writer of the history clear it, and the next
+  // evaluation then takes every entry as holding one.
+  Kokkos::View<unsigned*, Space> touched;
+  bool touched_known = false;
   double skin = 0.0;
   int entries = 0;
   long builds = 0;
@@ -227,11 +238,50 @@ class NeighbourList {
     transfer_history(p);
     index_partners(n);
     mark_built(p);
+    size_touched(n);
+  }
+
+  // The touch bits sized for n rows and not known (the history was just
+  // written from outside the contact kernels).
+  void size_touched(int n) {
+    if (static_cast<int>(touched.extent(0)) != n) touched = Kokkos::View<unsigned*, Space>("tumble::NeighbourList::touched", n);
+    touched_known = false;
+  }
+
+  // The entries whose touch bit is clear (known to hold no history; none
+  // while the bits are not known), and of those the ones whose history is
+  // not all zero bits (a broken promise: none unless the bits are wrong).
+  struct TouchCount {
+    long clear = 0;
+    long wrong = 0;
+  };
+  TouchCount count_touched() const {
+    TouchCount c;
+    if (!touched_known) return c;
+    const auto off = offsets;
+    const auto bits = touched;
+    const auto hist = history;
+    const int n = static_cast<int>(touched.extent(0));
+    Kokkos::parallel_reduce(
+        "tumble::NeighbourList::count_touched", Kokkos::RangePolicy<Space>(0, n),
+        KOKKOS_LAMBDA(int i, long& clear, long& wrong) {
+          for (int e = off(i); e < off(i + 1) && e - off(i) < 32; ++e) {
+            if ((bits(i) >> (e - off(i))) & 1u) continue;
+            ++clear;
+            // +0.0 only: a -0.0 left behind would be read as +0.0 by the
+            // kernel that trusts the bit.
+            bool zero = true;
+            for (int k = 0; k < 3; ++k) zero = zero && hist(e, k) == 0 && !std::signbit(hist(e, k));
+            if (!zero) ++wrong;
+          }
+        },
+        c.clear, c.wrong);
+    return c;
   }
 
   // Device memory held, the rebuild buffers included.
   std::size_t bytes() const {
-    return (offsets.extent(0) + counts_.extent(0) + old_.offsets.extent(0) + old_.row_of_id.extent(0) +
+    return (offsets.extent(0) + counts_.extent(0) + old_.offsets.extent(0) + old_.row_of_id.extent(0) + touched.extent(0) +
             partners.extent(0) + partner_offsets.extent(0) + partner_entries.extent(0)) * sizeof(int) +
            (history.extent(0) + old_.history.extent(0)) * 3 * sizeof(StateReal) +
            x_at_build.extent(0) * 3 * sizeof(double) + results.extent(0) * 8 * sizeof(StateReal) + old_.partner_id.extent(0) * sizeof(std::int64_t) + sizeof(int);
@@ -426,6 +476,7 @@ void NeighbourList<Space>::restore(const StateArrays& in, int n, long build_coun
   entries = kept;
   builds = build_count;
   index_partners(n);
+  size_touched(n);
 }
 
 }  // namespace tumble

@@ -49,27 +49,55 @@ KOKKOS_INLINE_FUNCTION void pair_geometry(const PartnerRecord& self, const Partn
   law_g = laws::in_precision<LawReal>(g);
 }
 
+// Which entries of one list row may hold a history (NeighbourList::touched):
+// bit r for the row's entry r; entries past the 32nd are always taken as
+// holding one. Why: most entries of a list with a skin do not touch, and
+// before the bits each of them had its zero history written again at
+// every step (24 bytes an entry in double, 5 or 6 of the study case's 9.6
+// entries a particle); an entry whose bit is clear holds zeros, so it is
+// neither written nor, when its pair starts to touch, read. The run is
+// bitwise the one without the bits. (The bit is made from the entry's place
+// at each entry, not shifted along in a register of its own: on the GPU
+// the one-thread kernel is at its bound of 128 registers, and ptxas spilled
+// 180 bytes with a shifted bit against 120 so.)
+struct TouchBits {
+  unsigned bits;
+  KOKKOS_INLINE_FUNCTION static unsigned bit_of(int r) { return r < 32 ? (1u << r) : 0u; }
+  KOKKOS_INLINE_FUNCTION bool may_hold(int r) const {
+    const unsigned bit = bit_of(r);
+    return bit == 0u || (bits & bit) != 0u;
+  }
+  KOKKOS_INLINE_FUNCTION void set(int r, bool touching) {
+    if (touching)
+      bits |= bit_of(r);
+    else
+      bits &= ~bit_of(r);
+  }
+};
+
 // Evaluates list entry e (particle `self` with partner j, whose position
 // and radius are already in `other`) and updates its history; false when
 // the pair does not touch (the history is then dropped, and j's velocity
-// and spin are never read). Row e of `log` (contacts/contact_log.hpp)
-// records it when logging is on.
+// and spin are never read). `may_hold` false: the entry's history is known
+// to be zero (TouchBits), so it is neither read nor written again with
+// zeros. Row e of `log` (contacts/contact_log.hpp) records it when logging
+// is on.
 template <class Space, class Hist, class Params, class Log>
 KOKKOS_INLINE_FUNCTION bool evaluate_loaded(const ParticleState<Space>& p, const PartnerRecord& self, int j,
                                             const Hist& hist, const Log& log, const Params& params, int materials,
                                             int e, double dt, PartnerRecord& other, laws::LawGeometry& g,
-                                            laws::LawResponse& r) {
+                                            laws::LawResponse& r, bool may_hold = true) {
   const Vec3 d = other.x - self.x;
   const double sum = self.radius + other.radius;
   const double dist2 = norm2(d);
   if (dist2 >= sum * sum) {
-    hist(e, 0) = hist(e, 1) = hist(e, 2) = 0.0;
+    if (may_hold) hist(e, 0) = hist(e, 1) = hist(e, 2) = 0.0;
     log_no_contact(log, e);
     return false;
   }
   load_motion(p, j, other);
   pair_geometry(self, other, d, dist2, dt, g);
-  Vec3T<LawReal> delta_t = load3<LawReal>(hist, e);
+  Vec3T<LawReal> delta_t = may_hold ? load3<LawReal>(hist, e) : Vec3T<LawReal>{LawReal(0), LawReal(0), LawReal(0)};
   r = laws::contact_response(params(self.material * materials + other.material), g, dt, delta_t);
   store3(hist, e, delta_t);
   log_contact(log, e, g, r);
@@ -81,9 +109,9 @@ template <class Space, class Hist, class Params, class Log>
 KOKKOS_INLINE_FUNCTION bool evaluate_entry(const ParticleState<Space>& p, const PartnerRecord& self, int j,
                                            const Hist& hist, const Log& log, const Params& params, int materials,
                                            int e, double dt, PartnerRecord& other, laws::LawGeometry& g,
-                                           laws::LawResponse& r) {
+                                           laws::LawResponse& r, bool may_hold = true) {
   load_position(p, j, other);
-  return evaluate_loaded(p, self, j, hist, log, params, materials, e, dt, other, g, r);
+  return evaluate_loaded(p, self, j, hist, log, params, materials, e, dt, other, g, r, may_hold);
 }
 
 // What both contact kernels read of the list and the pair table, copied
@@ -100,6 +128,13 @@ struct PairEntries {
   // results (contacts/neighbour_list.hpp).
   Kokkos::View<int*, Space> partner_off, partner_entry;
   typename NeighbourList<Space>::Results results;
+  // The rows' touch bits (NeighbourList::touched), read and rewritten by
+  // the one-thread kernels; while not known every entry may hold a history.
+  Kokkos::View<unsigned*, Space> touched;
+  bool touched_known;
+
+  // Row i's touch bits at the start of its walk.
+  KOKKOS_INLINE_FUNCTION TouchBits touch_bits(int i) const { return TouchBits{touched_known ? touched(i) : ~0u}; }
 };
 
 // The range policy of the kernels that run one CPU thread per particle

@@ -47,6 +47,7 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
         int k = e.off(i);
         PartnerRecord ahead;
         int j_ahead = 0;
+        TouchBits touch = e.touch_bits(i);
         if (k < end) {
           j_ahead = e.part(k);
           load_position(p, j_ahead, ahead);
@@ -60,11 +61,16 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
           }
           laws::LawGeometry g;
           laws::LawResponse r;
-          if (!evaluate_loaded(p, self, j, e.hist, log, e.params, e.nm, k, dt, other, g, r)) continue;
+          const int place = k - e.off(i);
+          const bool touching =
+              evaluate_loaded(p, self, j, e.hist, log, e.params, e.nm, k, dt, other, g, r, touch.may_hold(place));
+          touch.set(place, touching);
+          if (!touching) continue;
           f += vec_cast<double>(r.force);
           t += vec_cast<double>(r.torque);
           roll += r.rolling;
         }
+        e.touched(i) = touch.bits;
         store_total(p, i, f, t, roll, walls_of);
       });
 }
@@ -165,8 +171,15 @@ void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Spac
       });
 }
 
+// Whether the kernel chosen for these settings keeps the list's touch bits
+// (contacts/pair_entry.hpp, TouchBits): the one-thread deterministic
+// kernels. The others leave them unknown.
+inline bool keeps_touch_bits(Accumulation mode, int lanes) {
+  return mode == Accumulation::deterministic && lanes <= 1;
+}
+
 template <class Space>
-void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<Space>& list,
+void compute_contact_forces(const ParticleState<Space>& p, NeighbourList<Space>& list,
                             const PairTable<Space>& table, const WallSet<Space>& walls, WallContacts<Space>& wall_contacts,
                             const BodyMotion& body, Vec3 gravity, double dt, Accumulation mode, int lanes,
                             const ContactLog<Space>& log = {}) {
@@ -174,7 +187,7 @@ void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<S
   const PairEntries<Space> entries{list.stale,        list.offsets,         list.partners,
                                    list.history,      table.params,         table.materials,
                                    lanes,             list.partner_offsets, list.partner_entries,
-                                   list.results};
+                                   list.results,      list.touched,         list.touched_known};
   // On the CPU backends the logged kernels only where a log is kept
   // (contacts/contact_log.hpp). On a GPU always the logged kernel, with an
   // empty log when none is kept: there the two instantiations' arithmetic
@@ -200,6 +213,10 @@ void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<S
   } else {
     evaluate(log.pairs);
   }
+  // Known from here on when the kernel keeps them: a kernel skipped for a
+  // stale list leaves them as they were, and the rebuild that follows
+  // makes them unknown again.
+  list.touched_known = keeps_touch_bits(mode, lanes);
 }
 
 }  // namespace tumble

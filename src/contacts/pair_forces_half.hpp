@@ -25,17 +25,20 @@
 namespace tumble {
 
 // Entry e of row `self`: the law, the history and the entry's results (zero
-// when the pair does not touch).
+// when the pair does not touch; not written again when `may_hold` says
+// they are zero already: contacts/pair_entry.hpp, TouchBits). True when
+// the pair touches.
 template <class Space, class Log>
-KOKKOS_INLINE_FUNCTION void pair_result(const ParticleState<Space>& p, const PairEntries<Space>& en, const Log& log,
-                                        const PartnerRecord& self, int e, double dt) {
+KOKKOS_INLINE_FUNCTION bool pair_result(const ParticleState<Space>& p, const PairEntries<Space>& en, const Log& log,
+                                        const PartnerRecord& self, int e, double dt, bool may_hold = true) {
   PartnerRecord other;
   laws::LawGeometry g;
   laws::LawResponse r;
   const auto& out = en.results;
-  if (!evaluate_entry(p, self, en.part(e), en.hist, log, en.params, en.nm, e, dt, other, g, r)) {
-    for (int k = 0; k < 7; ++k) out(e, k) = 0.0;
-    return;
+  if (!evaluate_entry(p, self, en.part(e), en.hist, log, en.params, en.nm, e, dt, other, g, r, may_hold)) {
+    if (may_hold)
+      for (int k = 0; k < 7; ++k) out(e, k) = 0.0;
+    return false;
   }
   // F_t from the force on self: F = F_t - |F_n| n.
   const Vec3T<LawReal> c = cross(g.normal, r.force + r.normal * g.normal);
@@ -46,6 +49,7 @@ KOKKOS_INLINE_FUNCTION void pair_result(const ParticleState<Space>& p, const Pai
   out(e, 4) = c.y;
   out(e, 5) = c.z;
   out(e, 6) = en.params(self.material * en.nm + other.material).mu_r * r.normal;
+  return true;
 }
 
 // Entry e's share of particle i, as the row's particle (sign +1) or as the
@@ -68,7 +72,11 @@ void contact_forces_half(const ParticleState<Space>& p, const PairEntries<Space>
         "tumble::Contacts::pair_results", row_policy<Space>(n), KOKKOS_LAMBDA(int i) {
           if (e.stale() != 0) return;
           const PartnerRecord self = load_partner(p, i);
-          for (int k = e.off(i); k < e.off(i + 1); ++k) pair_result(p, e, log, self, k, dt);
+          TouchBits touch = e.touch_bits(i);
+          const int first = e.off(i);
+          for (int k = first; k < e.off(i + 1); ++k)
+            touch.set(k - first, pair_result(p, e, log, self, k, dt, touch.may_hold(k - first)));
+          e.touched(i) = touch.bits;
         });
     Kokkos::parallel_for(
         "tumble::Contacts::gather", row_policy<Space>(n), KOKKOS_LAMBDA(int i) {

@@ -16,11 +16,10 @@ namespace {
 
 struct MakeEngine {
   const Model& model;
-  int pair_lanes;
-  bool wall_candidates;
+  EngineTuning tuning;
   template <class Space>
   std::unique_ptr<Engine> operator()() const {
-    return std::make_unique<SimulationEngine<Space>>(model, pair_lanes, wall_candidates);
+    return std::make_unique<SimulationEngine<Space>>(model, tuning);
   }
 };
 
@@ -36,28 +35,32 @@ int pair_lanes_from_environment() {
   return static_cast<int>(lanes);
 }
 
-// TUMBLE_WALL_CANDIDATES=0 evaluates every wall for every particle
-// (walls/wall_candidates.hpp; the same run, for comparing speeds); unset or
-// 1 keeps the masks. Anything else is refused, naming it.
-bool wall_candidates_from_environment() {
-  const char* text = std::getenv("TUMBLE_WALL_CANDIDATES");
+// A switch from the environment: unset or 1 on, 0 off; anything else is
+// refused, naming it. TUMBLE_WALL_CANDIDATES=0 evaluates every wall for
+// every particle (walls/wall_candidates.hpp), TUMBLE_TOUCH_BITS=0 writes
+// every list entry's history at every step (contacts/pair_entry.hpp): the
+// same runs, for comparing speeds.
+bool switch_from_environment(const char* name) {
+  const char* text = std::getenv(name);
   if (!text) return true;
   const std::string value = text;
   if (value == "1") return true;
   if (value == "0") return false;
-  throw InputError("environment TUMBLE_WALL_CANDIDATES='" + value + "': expected 0 or 1");
+  throw InputError(std::string("environment ") + name + "='" + value + "': expected 0 or 1");
 }
 
 }  // namespace
 
 std::unique_ptr<Engine> make_engine(const std::string& backend, const Model& model) {
-  const int lanes = pair_lanes_from_environment();
-  const bool wall_candidates = wall_candidates_from_environment();
+  EngineTuning tuning;
+  tuning.pair_lanes = pair_lanes_from_environment();
+  tuning.wall_candidates = switch_from_environment("TUMBLE_WALL_CANDIDATES");
+  tuning.touch_bits = switch_from_environment("TUMBLE_TOUCH_BITS");
   // A GPU's memory is checked before the first allocation (the host's is
   // checked where the particles and grids are made).
   if (const double free = device_free_bytes(backend); free > 0)
     require_device_memory(model, device_description(backend), free);
-  return with_backend(backend, MakeEngine{model, lanes, wall_candidates});
+  return with_backend(backend, MakeEngine{model, tuning});
 }
 
 }  // namespace tumble

@@ -55,8 +55,9 @@ DeviceMemoryEstimate estimate_device_memory(const Model& model, bool host) {
       uses_half_list(model.accumulation, model.pair_list, host)
           ? 0.5 * (candidates_per_particle * (entry + (atomic ? 0.0 : 8 * real + 4.0)) + contacts_per_particle * kept)
           : candidates_per_particle * entry + contacts_per_particle * kept;
-  // Offsets, counts, kept offsets, row of id, transposed offsets; build positions.
-  const double rows = 5 * 4.0 + 24.0;
+  // Offsets, counts, kept offsets, row of id, transposed offsets, touch
+  // bits; build positions.
+  const double rows = 6 * 4.0 + 24.0;
   // History slots (walls/wall_forces.hpp), their tags, the drive torque and
   // the wall candidate mask (walls/wall_candidates.hpp).
   const double wall_history = std::min(walls, double(wall_history_slots)) * 3 * real + 8.0 + 8.0 + 4.0;

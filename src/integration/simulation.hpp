@@ -57,6 +57,19 @@ class Simulation {
   // Walls in the candidate masks, on average per particle; the case's wall
   // count when every wall is evaluated (reads the device).
   double wall_candidates_per_particle() const;
+  // Whether the one-thread contact kernels keep the list's touch bits
+  // (contacts/pair_entry.hpp, TouchBits) and so skip the entries known to
+  // hold no history (on by default). Either way gives bitwise the same run;
+  // only the speed differs (make_engine reads TUMBLE_TOUCH_BITS=0 to
+  // compare).
+  void set_touch_bits(bool on) {
+    touch_bits_ = on;
+    list_.touched_known = false;
+  }
+  // The list's entries whose touch bit says they hold no history (0 while
+  // the bits are not known), and of those the ones that do hold one (a
+  // broken promise: 0 unless the bits are wrong). Both read the device.
+  typename NeighbourList<Space>::TouchCount touch_bits_count() const { return list_.count_touched(); }
   double time() const { return time_; }
   long step_count() const { return counters_.steps; }
   double dt() const { return model_.dt; }
@@ -133,6 +146,7 @@ class Simulation {
   // benchmarks/RESULTS.md). TUMBLE_PAIR_LANES still selects them.
   int pair_lanes_ = 1;
   bool wall_candidates_ = true;  // wanted (set_wall_candidates)
+  bool touch_bits_ = true;       // wanted (set_touch_bits)
   WallSweep wall_sweep_;         // the masks' angle and reach (walls/wall_candidates.hpp)
   bool walls_turn_ = false;      // some wall turns with the body (set with the walls)
   bool walls_unmarked_ = false;  // masks to be made at the next force evaluation (mark_walls_later)

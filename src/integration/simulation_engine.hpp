@@ -11,14 +11,21 @@
 
 namespace tumble {
 
+// The kernels' settings that change only the speed (make_engine reads them
+// from the environment, for comparing speeds in one binary).
+struct EngineTuning {
+  int pair_lanes = 0;           // 0 keeps the backend's default (Simulation::set_pair_lanes)
+  bool wall_candidates = true;  // Simulation::set_wall_candidates
+  bool touch_bits = true;       // Simulation::set_touch_bits
+};
+
 template <class Space>
 class SimulationEngine final : public Engine {
  public:
-  // pair_lanes: 0 keeps the backend's default (Simulation::set_pair_lanes);
-  // wall_candidates: Simulation::set_wall_candidates.
-  SimulationEngine(const Model& model, int pair_lanes, bool wall_candidates) : sim_(model) {
-    if (pair_lanes > 0) sim_.set_pair_lanes(pair_lanes);
-    if (!wall_candidates) sim_.set_wall_candidates(false);
+  SimulationEngine(const Model& model, const EngineTuning& tuning) : sim_(model) {
+    if (tuning.pair_lanes > 0) sim_.set_pair_lanes(tuning.pair_lanes);
+    if (!tuning.wall_candidates) sim_.set_wall_candidates(false);
+    if (!tuning.touch_bits) sim_.set_touch_bits(false);
   }
 
   void run_steps(long count) override { sim_.run_steps(count); }

@@ -334,6 +334,7 @@ void Simulation<Space>::compute_forces_at(double t) {
   }
   compute_contact_forces(p_, list_, pairs_, walls_, wall_contacts_, motion_at(t), model_.gravity, model_.dt,
                          model_.accumulation, pair_lanes_, log_);
+  if (!touch_bits_) list_.touched_known = false;
 }
 
 // Kick-drift-kick, with the closing half kick of each step fused into the
@@ -547,6 +548,7 @@ ForceProfile Simulation<Space>::profile_forces(int repeats) {
   Kokkos::fence();
   t.wall_seconds = timer.seconds() / repeats;
   Kokkos::deep_copy(list_.history, pair_history);
+  list_.touched_known = false;  // they follow the repeats, not the history put back
   Kokkos::deep_copy(wall_contacts_.history, wall_history);
   Kokkos::deep_copy(wall_contacts_.tags, wall_tags);
   Kokkos::deep_copy(wall_contacts_.lost, wall_lost);
