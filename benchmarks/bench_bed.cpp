@@ -3,7 +3,10 @@
 // force accumulations, plus memory per particle and the split of force time
 // between particle-particle and wall contacts. Prints figures; asserts nothing.
 //
-//   bench_bed [--particles N] [--steps S] [--settle S] [--backend NAME]
+//   bench_bed [--particles N] [--steps S] [--settle S] [--backend NAME] [--touch-bits 0|1]
+//
+// --touch-bits 0 turns the list's touch bits off (Simulation::set_touch_bits;
+// the same run, for comparing speeds).
 #include <Kokkos_Core.hpp>
 #include <cmath>
 #include <cstdio>
@@ -25,6 +28,7 @@ struct Options {
   long steps = 2000;
   long settle = 4000;
   std::string backend = default_backend();
+  bool touch_bits = true;
 };
 
 Model box_bed(int count, Accumulation mode) {
@@ -79,6 +83,7 @@ struct Bench {
   int operator()() const {
     for (auto mode : {Accumulation::deterministic, Accumulation::atomic}) {
       Simulation<Space> sim(box_bed(o.particles, mode));
+      sim.set_touch_bits(o.touch_bits);
       sim.run_steps(o.settle);
       Kokkos::fence();
       const long builds0 = sim.counters().list_builds;
@@ -112,6 +117,8 @@ int main(int argc, char** argv) {
     else if (key == "--steps") o.steps = std::atol(argv[i + 1]);
     else if (key == "--settle") o.settle = std::atol(argv[i + 1]);
     else if (key == "--backend") o.backend = argv[i + 1];
+    else if (key == "--touch-bits" && (std::strcmp(argv[i + 1], "0") == 0 || std::strcmp(argv[i + 1], "1") == 0))
+      o.touch_bits = argv[i + 1][0] == '1';
     else if (key.rfind("--kokkos", 0) == 0) --i;
     else {
       std::fprintf(stderr, "bench_bed: unknown option %s\n", key.c_str());

@@ -57,9 +57,9 @@ KOKKOS_INLINE_FUNCTION void pair_geometry(const PartnerRecord& self, const Partn
 // entries a particle); an entry whose bit is clear holds zeros, so it is
 // neither written nor, when its pair starts to touch, read. The run is
 // bitwise the one without the bits. (The bit is made from the entry's place
-// at each entry, not shifted along in a register of its own: on the GPU
-// the one-thread kernel is at its bound of 128 registers, and ptxas spilled
-// 180 bytes with a shifted bit against 120 so.)
+// at each entry, not shifted along in a register of its own: ptxas spilled
+// 180 bytes with a shifted bit against 120 so, in the GPU's double kernel.)
+template <bool Kept>
 struct TouchBits {
   unsigned bits;
   KOKKOS_INLINE_FUNCTION static unsigned bit_of(int r) { return r < 32 ? (1u << r) : 0u; }
@@ -73,7 +73,30 @@ struct TouchBits {
     else
       bits &= ~bit_of(r);
   }
+  template <class View>
+  KOKKOS_INLINE_FUNCTION void store(const View& touched, int i) const {
+    touched(i) = bits;
+  }
 };
+// Where they are not kept: every entry may hold a history, as before them.
+template <>
+struct TouchBits<false> {
+  KOKKOS_INLINE_FUNCTION bool may_hold(int) const { return true; }
+  KOKKOS_INLINE_FUNCTION void set(int, bool) {}
+  template <class View>
+  KOKKOS_INLINE_FUNCTION void store(const View&, int) const {}
+};
+
+// Whether the one-thread kernels of Space keep the touch bits: everywhere
+// but in a GPU's kernel with the law in double. There the kernel is held
+// at 128 registers (pair_entry.hpp, RowPolicy), and the bits' two more
+// made ptxas spill 120 bytes instead of 48; on an H200 the study case ran
+// at 8.02e8 particle-steps/s against 8.20e8 without them (pairs 101 us a
+// step against 95), though in that binary turning them off at run time
+// cost another 4 us (2026-12-25, benchmarks/RESULTS.md). The float law's
+// kernel keeps them without a spill.
+template <class Space>
+inline constexpr bool touch_bits_kept = runs_on_host<Space> || std::is_same_v<LawReal, float>;
 
 // Evaluates list entry e (particle `self` with partner j, whose position
 // and radius are already in `other`) and updates its history; false when
@@ -134,7 +157,12 @@ struct PairEntries {
   bool touched_known;
 
   // Row i's touch bits at the start of its walk.
-  KOKKOS_INLINE_FUNCTION TouchBits touch_bits(int i) const { return TouchBits{touched_known ? touched(i) : ~0u}; }
+  KOKKOS_INLINE_FUNCTION TouchBits<touch_bits_kept<Space>> touch_bits(int i) const {
+    if constexpr (touch_bits_kept<Space>)
+      return TouchBits<true>{touched_known ? touched(i) : ~0u};
+    else
+      return TouchBits<false>{};
+  }
 };
 
 // The range policy of the kernels that run one CPU thread per particle

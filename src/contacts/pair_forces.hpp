@@ -47,7 +47,7 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
         int k = e.off(i);
         PartnerRecord ahead;
         int j_ahead = 0;
-        TouchBits touch = e.touch_bits(i);
+        auto touch = e.touch_bits(i);
         if (k < end) {
           j_ahead = e.part(k);
           load_position(p, j_ahead, ahead);
@@ -70,7 +70,7 @@ void contact_forces_deterministic(const ParticleState<Space>& p, const PairEntri
           t += vec_cast<double>(r.torque);
           roll += r.rolling;
         }
-        e.touched(i) = touch.bits;
+        touch.store(e.touched, i);
         store_total(p, i, f, t, roll, walls_of);
       });
 }
@@ -173,9 +173,10 @@ void contact_forces_atomic(const ParticleState<Space>& p, const PairEntries<Spac
 
 // Whether the kernel chosen for these settings keeps the list's touch bits
 // (contacts/pair_entry.hpp, TouchBits): the one-thread deterministic
-// kernels. The others leave them unknown.
-inline bool keeps_touch_bits(Accumulation mode, int lanes) {
-  return mode == Accumulation::deterministic && lanes <= 1;
+// kernels, where Space keeps them. The others leave them unknown.
+template <class Space>
+bool keeps_touch_bits(Accumulation mode, int lanes) {
+  return touch_bits_kept<Space> && mode == Accumulation::deterministic && lanes <= 1;
 }
 
 template <class Space>
@@ -216,7 +217,7 @@ void compute_contact_forces(const ParticleState<Space>& p, NeighbourList<Space>&
   // Known from here on when the kernel keeps them: a kernel skipped for a
   // stale list leaves them as they were, and the rebuild that follows
   // makes them unknown again.
-  list.touched_known = keeps_touch_bits(mode, lanes);
+  list.touched_known = keeps_touch_bits<Space>(mode, lanes);
 }
 
 }  // namespace tumble

@@ -72,11 +72,11 @@ void contact_forces_half(const ParticleState<Space>& p, const PairEntries<Space>
         "tumble::Contacts::pair_results", row_policy<Space>(n), KOKKOS_LAMBDA(int i) {
           if (e.stale() != 0) return;
           const PartnerRecord self = load_partner(p, i);
-          TouchBits touch = e.touch_bits(i);
+          auto touch = e.touch_bits(i);
           const int first = e.off(i);
           for (int k = first; k < e.off(i + 1); ++k)
             touch.set(k - first, pair_result(p, e, log, self, k, dt, touch.may_hold(k - first)));
-          e.touched(i) = touch.bits;
+          touch.store(e.touched, i);
         });
     Kokkos::parallel_for(
         "tumble::Contacts::gather", row_policy<Space>(n), KOKKOS_LAMBDA(int i) {

@@ -70,6 +70,8 @@ class Simulation {
   // the bits are not known), and of those the ones that do hold one (a
   // broken promise: 0 unless the bits are wrong). Both read the device.
   typename NeighbourList<Space>::TouchCount touch_bits_count() const { return list_.count_touched(); }
+  // Whether this backend and these settings keep them (contacts/pair_forces.hpp).
+  bool touch_bits_kept() const { return touch_bits_ && keeps_touch_bits<Space>(model_.accumulation, pair_lanes_); }
   double time() const { return time_; }
   long step_count() const { return counters_.steps; }
   double dt() const { return model_.dt; }

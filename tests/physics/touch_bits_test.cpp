@@ -2,7 +2,9 @@
 // the one-thread deterministic contact kernels skip the entries whose bit
 // says they hold no history (no zeros written over them, no read when they
 // start to touch). A run with them must be bitwise the run that writes
-// every entry at every step, on every backend, in both list layouts:
+// every entry at every step, on every backend (a GPU's double build does
+// not keep them: there it is the same kernel either way), in both list
+// layouts:
 //  - through a pour with rebuilds and re-orderings (the history moves to
 //    new entries, whose bits are not known until the next evaluation);
 //  - across a stretch run by a kernel that does not keep the bits (four
@@ -32,11 +34,16 @@ void require_same_run(const Simulation<Space>& a, const Simulation<Space>& b) {
   CHECK(x.torque == y.torque);
 }
 
-// The bits skip entries and tell no lie about the histories.
+// The bits skip entries and tell no lie about the histories, where this
+// backend keeps them (not in a GPU's kernel with the law in double:
+// contacts/pair_entry.hpp, touch_bits_kept); none are known elsewhere.
 template <class Space>
 void require_honest_bits(const Simulation<Space>& s) {
   const auto count = s.touch_bits_count();
-  CHECK(count.clear > 0);
+  if (s.touch_bits_kept())
+    CHECK(count.clear > 0);
+  else
+    CHECK(count.clear == 0);
   CHECK(count.wrong == 0);
 }
 
@@ -60,6 +67,7 @@ TEMPLATE_LIST_TEST_CASE("touch bits give bitwise the run that writes every list 
     REQUIRE(bits.counters().list_builds > 5);  // the history moved to new entries several times
     REQUIRE(bits.counters().reorders > 1);
     require_honest_bits(bits);
+    CHECK_FALSE(every.touch_bits_kept());
     CHECK(every.touch_bits_count().clear == 0);  // not kept: nothing skipped
 
     if (layout == PairList::full) {
@@ -69,6 +77,7 @@ TEMPLATE_LIST_TEST_CASE("touch bits give bitwise the run that writes every list 
       every.set_pair_lanes(4);
       bits.run_steps(150);
       every.run_steps(150);
+      CHECK_FALSE(bits.touch_bits_kept());
       CHECK(bits.touch_bits_count().clear == 0);
       bits.set_pair_lanes(1);
       every.set_pair_lanes(1);
