@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "integration/simulation.hpp"
+#include "support/same_particles.hpp"
 #include "support/scenarios.hpp"
 #include "support/tote_world.hpp"
 #include "tumble/backend_list.hpp"
@@ -31,24 +32,11 @@ using namespace tumble;
 
 namespace {
 
-// The particles of two runs, bitwise.
-template <class Space>
-void require_same_particles(const Simulation<Space>& a, const Simulation<Space>& b) {
-  REQUIRE(a.step_count() == b.step_count());
-  const HostParticles x = a.download(), y = b.download();
-  REQUIRE(x.id == y.id);
-  CHECK(x.x == y.x);
-  CHECK(x.v == y.v);
-  CHECK(x.w == y.w);
-  CHECK(x.force == y.force);
-  CHECK(x.torque == y.torque);
-}
-
 // Two runs from the same start, bitwise: particles, list builds, drive.
 template <class Space>
 void require_same_state(const Simulation<Space>& a, const Simulation<Space>& b) {
   REQUIRE(a.counters().list_builds == b.counters().list_builds);
-  require_same_particles(a, b);
+  test::require_same_particles(a, b);
   CHECK(a.drive_torque() == b.drive_torque());
 }
 
@@ -135,7 +123,7 @@ TEMPLATE_LIST_TEST_CASE("with wall candidate masks a restored run continues bit 
   second.restore(first.checkpoint());
   second.set_rotation(r);
   second.run_steps(part);
-  require_same_particles(whole, second);
+  test::require_same_particles(whole, second);
 }
 
 TEMPLATE_LIST_TEST_CASE("a paddle sweeping onto beads at rest is caught by re-marking the masks", "[blender]",

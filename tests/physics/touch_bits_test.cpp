@@ -16,23 +16,12 @@
 
 #include "integration/simulation.hpp"
 #include "support/bed.hpp"
+#include "support/same_particles.hpp"
 #include "tumble/backend_list.hpp"
 
 using namespace tumble;
 
 namespace {
-
-template <class Space>
-void require_same_run(const Simulation<Space>& a, const Simulation<Space>& b) {
-  REQUIRE(a.step_count() == b.step_count());
-  const HostParticles x = a.download(), y = b.download();
-  REQUIRE(x.id == y.id);
-  CHECK(x.x == y.x);
-  CHECK(x.v == y.v);
-  CHECK(x.w == y.w);
-  CHECK(x.force == y.force);
-  CHECK(x.torque == y.torque);
-}
 
 // The bits skip entries and tell no lie about the histories, where this
 // backend keeps them (not in a GPU's kernel with the law in double:
@@ -61,7 +50,7 @@ TEMPLATE_LIST_TEST_CASE("touch bits give bitwise the run that writes every list 
     for (long chunk : {1L, 120L, 300L}) {
       bits.run_steps(chunk);
       every.run_steps(chunk);
-      require_same_run(bits, every);
+      test::require_same_particles(bits, every);
       REQUIRE(bits.counters().list_builds == every.counters().list_builds);
     }
     REQUIRE(bits.counters().list_builds > 5);  // the history moved to new entries several times
@@ -83,7 +72,7 @@ TEMPLATE_LIST_TEST_CASE("touch bits give bitwise the run that writes every list 
       every.set_pair_lanes(1);
       bits.run_steps(150);
       every.run_steps(150);
-      require_same_run(bits, every);
+      test::require_same_particles(bits, every);
       require_honest_bits(bits);
     }
 
@@ -94,8 +83,8 @@ TEMPLATE_LIST_TEST_CASE("touch bits give bitwise the run that writes every list 
       restored.run_steps(chunk);
       bits.run_steps(chunk);
       every.run_steps(chunk);
-      require_same_run(restored, every);
-      require_same_run(bits, every);
+      test::require_same_particles(restored, every);
+      test::require_same_particles(bits, every);
     }
     require_honest_bits(restored);
   }
