@@ -41,7 +41,8 @@ set(cli_tests
   checkpoint_fuzz    checkpoint_fuzz.py     1800
   study_tiny         study_tiny.py          1800
   vessel_cases       vessel_cases.py        600
-  mesh_bodies        mesh_bodies.py         300)
+  mesh_bodies        mesh_bodies.py         300
+  compare_runs       compare_runs.py        300)
 
 list(LENGTH cli_tests cli_count)
 math(EXPR cli_last "${cli_count} - 1")
