@@ -117,8 +117,13 @@ int main(int argc, char** argv) {
     else if (key == "--steps") o.steps = std::atol(argv[i + 1]);
     else if (key == "--settle") o.settle = std::atol(argv[i + 1]);
     else if (key == "--backend") o.backend = argv[i + 1];
-    else if (key == "--touch-bits" && (std::strcmp(argv[i + 1], "0") == 0 || std::strcmp(argv[i + 1], "1") == 0))
+    else if (key == "--touch-bits") {
+      if (std::strcmp(argv[i + 1], "0") != 0 && std::strcmp(argv[i + 1], "1") != 0) {
+        std::fprintf(stderr, "bench_bed: --touch-bits %s: expected 0 or 1\n", argv[i + 1]);
+        return 2;
+      }
       o.touch_bits = argv[i + 1][0] == '1';
+    }
     else if (key.rfind("--kokkos", 0) == 0) --i;
     else {
       std::fprintf(stderr, "bench_bed: unknown option %s\n", key.c_str());

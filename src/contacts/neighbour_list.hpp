@@ -121,7 +121,7 @@ class NeighbourList {
   // clear holds a zero history (and, in a half list, zero results), so the
   // contact kernel neither writes zeros over it nor reads it. Entries past
   // the 32nd are always taken as holding one. Valid only while
-  // `touched_known`: the kernels that keep the bits set it; a build, a
+  // `touched_known`: Simulation::evaluate_contacts sets it after a kernel that keeps the bits; a build, a
   // restore and any other writer of the history clear it, and the next
   // evaluation then takes every entry as holding one.
   Kokkos::View<unsigned*, Space> touched;

@@ -179,8 +179,11 @@ bool keeps_touch_bits(Accumulation mode, int lanes) {
   return touch_bits_kept<Space> && mode == Accumulation::deterministic && lanes <= 1;
 }
 
+// The list's touch bits are trusted where they are known; whether they
+// are known afterwards is the caller's to say (keeps_touch_bits;
+// Simulation::evaluate_contacts).
 template <class Space>
-void compute_contact_forces(const ParticleState<Space>& p, NeighbourList<Space>& list,
+void compute_contact_forces(const ParticleState<Space>& p, const NeighbourList<Space>& list,
                             const PairTable<Space>& table, const WallSet<Space>& walls, WallContacts<Space>& wall_contacts,
                             const BodyMotion& body, Vec3 gravity, double dt, Accumulation mode, int lanes,
                             const ContactLog<Space>& log = {}) {
@@ -214,10 +217,6 @@ void compute_contact_forces(const ParticleState<Space>& p, NeighbourList<Space>&
   } else {
     evaluate(log.pairs);
   }
-  // Known from here on when the kernel keeps them: a kernel skipped for a
-  // stale list leaves them as they were, and the rebuild that follows
-  // makes them unknown again.
-  list.touched_known = keeps_touch_bits<Space>(mode, lanes);
 }
 
 }  // namespace tumble

@@ -169,6 +169,10 @@ class Simulation {
   void mark_walls_later();
   void compute_forces();
   void compute_forces_at(double t);
+  // The pair and wall contact kernels for these walls and motion, and
+  // whether the list's touch bits are known after them (wanted, and kept
+  // by the kernel these settings choose): the one place that decides it.
+  void evaluate_contacts(const WallSet<Space>& walls, const BodyMotion& motion, const ContactLog<Space>& log = {});
   int batch_size() const;
   // Runs `phase` and, when timing, fences and adds its seconds to `slot`.
   template <class F>

@@ -332,9 +332,18 @@ void Simulation<Space>::compute_forces_at(double t) {
     if (log_.walls.extent(0) < slots) log_.walls = ContactLogView<Space>("tumble::Walls::contact_log", slots);
     log_.valid = true;
   }
-  compute_contact_forces(p_, list_, pairs_, walls_, wall_contacts_, motion_at(t), model_.gravity, model_.dt,
-                         model_.accumulation, pair_lanes_, log_);
-  if (!touch_bits_) list_.touched_known = false;
+  evaluate_contacts(walls_, motion_at(t), log_);
+}
+
+template <class Space>
+void Simulation<Space>::evaluate_contacts(const WallSet<Space>& walls, const BodyMotion& motion,
+                                          const ContactLog<Space>& log) {
+  compute_contact_forces(p_, list_, pairs_, walls, wall_contacts_, motion, model_.gravity, model_.dt,
+                         model_.accumulation, pair_lanes_, log);
+  // Known from here on when the kernel kept them: a kernel skipped for a
+  // stale list leaves them as they were, and the rebuild that follows
+  // makes them unknown again.
+  list_.touched_known = touch_bits_kept();
 }
 
 // Kick-drift-kick, with the closing half kick of each step fused into the
@@ -537,9 +546,7 @@ ForceProfile Simulation<Space>::profile_forces(int repeats) {
   const BodyMotion motion = motion_at(time_);
   Kokkos::fence();
   Kokkos::Timer timer;
-  for (int r = 0; r < repeats; ++r)
-    compute_contact_forces(p_, list_, pairs_, no_walls, wall_contacts_, motion, model_.gravity, model_.dt,
-                           model_.accumulation, pair_lanes_);
+  for (int r = 0; r < repeats; ++r) evaluate_contacts(no_walls, motion);
   Kokkos::fence();
   ForceProfile t;
   t.pair_seconds = timer.seconds() / repeats;

@@ -88,6 +88,7 @@ def write_mixing(path, samples, column="axial_lacey"):
 def main():
     ctx = Context()
     runs = kept_runs()
+    # 25 kept: the 20 coarse runs, 3 at 6 mm, 2 at 4 mm (docs/study/README.md)
     check(len(runs) >= 20, f"{len(runs)} kept runs found under docs/study/data")
 
     # 1. the whole run: the same fit as tumble's
@@ -116,6 +117,7 @@ def main():
                   f"{label} {index}: {mine['samples']} samples against tumble's {tumble['points']}", quiet=True)
             if MEASURED_BY[loading] == index:
                 by_folder[folder] = float(mine["d_per_rev"])
+        # all 25 but where tumble's k sits at its bound 0 (the 4 mm no-baffle radial index)
         check(checked >= 20, f"--index {index}: {checked} runs compared with tumble's rates.csv")
     compared = 0
     for folder, d in by_folder.items():
@@ -134,11 +136,13 @@ def main():
         row = rows_of(table)[0]
         mixing = rows_of(os.path.join(folder, "mixing.csv"))
         within = [r for r in mixing if float(r["revolutions"]) <= 3 + 1e-9 and r["axial_status"] == "ok"]
+        # 8 samples a revolution (analysis.interval 0.125) from N = 0 to 3
         check(int(row["samples"]) == len(within) == 25, f"--up-to 3: {row['samples']} samples ({len(within)} in mixing.csv)")
         for n in (1, 2, 3):
             kept = next(float(r["axial_lacey"]) for r in mixing if abs(float(r["revolutions"]) - n) < 1e-9)
             check(float(row[f"lacey_at_{n}"]) == kept, f"--up-to 3: index at {n} revolutions {row[f'lacey_at_{n}']} = {kept}")
         whole = float({r["index"]: r for r in rows_of(os.path.join(folder, "rates.csv"))}["axial"]["k"])
+        # 0.429 over 3 revolutions against 0.327 over 10 (docs/study/README.md)
         check(abs(float(row["k"]) - whole) > 0.05, f"--up-to 3: k {row['k']} is not the whole run's {whole}")
         check("| w |" in out and "N <= 3" in out, "--up-to 3: the Markdown table names the run and the window")
 
@@ -167,7 +171,7 @@ def main():
         ([f"x={ctx.path('absent')}"], ctx.path("absent")),
         ([f"x={ctx.work}"], os.path.join(ctx.work, "mixing.csv")),
         ([f"x={ctx.path('nocolumn')}"], "axial_lacey"),
-        ([f"x={ctx.path('badnumber')}"], "line 43"),
+        ([f"x={ctx.path('badnumber')}"], "line 43"),  # header, 41 model rows, then the bad one
         (["--up-to", "0", f"x={ctx.path('model')}"], "--up-to"),
         ([ctx.path("model")], "LABEL=RUN_DIR"),
     ]
