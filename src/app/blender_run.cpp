@@ -101,7 +101,11 @@ class BlenderRun {
     // A run that colours its bed now takes the revolution-0 sample; one
     // resumed while rotating has it in its time series already.
     const bool rotation_begins = phase_ != Phase::rotating;
-    if (phase_ == Phase::settling) settle();
+    if (phase_ == Phase::settling) {
+      const double saving_before = seconds_.checkpoints;
+      timed(seconds_.settling, [&] { settle(); });
+      seconds_.settling -= seconds_.checkpoints - saving_before;  // settled.h5's save counts as a checkpoint
+    }
     if (phase_ == Phase::settled) colour_bed();
     start_rotation(rotation_begins);
     rotate(rotation_begins);
@@ -134,10 +138,39 @@ class BlenderRun {
   double settle_energy_ = -1;  // mean kinetic energy per particle when settling ended (this invocation)
   bool settled_quiet_ = false;
   bool picture_note_given_ = false;  // the labels' failure is noted once a run
+  // Where this invocation's wall time went (summary.json's
+  // this_invocation.phases_s): so that a user can tell the engine's speed
+  // (the rotating steps) from what the run adds to it (settling, the
+  // analysis, snapshots and pictures, checkpoints). A step returns once the
+  // device has run it (the engine reads its stale flag per batch), so the
+  // device's time is counted in the phase that asked for it.
+  struct PhaseSeconds {
+    double settling = 0, rotating_steps = 0, observing = 0, checkpoints = 0;
+  } seconds_;
+  long rotating_steps_ = 0;
+
+  double wall_seconds() const { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count(); }
+  // The part of `wall` no phase counted: colouring the bed, opening the
+  // outputs, the rate fits and the plot of the curves at the end.
+  double other_seconds(double wall) const {
+    return std::max(0.0, wall - seconds_.settling - seconds_.rotating_steps - seconds_.observing - seconds_.checkpoints);
+  }
+  // The engine's speed as the rotation saw it, without what the run adds.
+  double rotating_rate() const {
+    return seconds_.rotating_steps > 0 ? double(rotating_steps_) * engine_.particle_count() / seconds_.rotating_steps : 0.0;
+  }
+
+  // Runs `action`, adding its wall time to `into`.
+  template <class Action>
+  void timed(double& into, Action&& action) {
+    const auto start = std::chrono::steady_clock::now();
+    action();
+    into += std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
 
   void save(const std::string& path) {
     progress_.phase = phase_name(phase_);
-    write_checkpoint(path, engine_.checkpoint(), progress_);
+    timed(seconds_.checkpoints, [&] { write_checkpoint(path, engine_.checkpoint(), progress_); });
     last_checkpoint_ = path + " (t = " + format_number("%.6g", engine_.time()) + " s)";
   }
 
@@ -305,17 +338,19 @@ void BlenderRun::start_rotation(bool rotation_begins) {
 // steps reached has been observed and checkpointed, so a resumed run takes
 // every sample and frame the uninterrupted run takes.
 void BlenderRun::rotate(bool rotation_begins) {
-  if (rotation_begins) observe(0.0, true);
+  if (rotation_begins) timed(seconds_.observing, [&] { observe(0.0, true); });
   Progress progress(b_.revolutions, "revolutions");
   const auto wall_start = std::chrono::steady_clock::now();
   const long steps_start = engine_.step_count();
   while (!events_.finished(revolutions())) {
     const double target = events_.next_after(revolutions());
-    step_to(target);
+    const long steps_before = engine_.step_count();
+    timed(seconds_.rotating_steps, [&] { step_to(target); });
+    rotating_steps_ += engine_.step_count() - steps_before;
     const bool reached = revolutions() >= target - 1e-9;
     if (reached) {
       checked();
-      observe(target, false);
+      timed(seconds_.observing, [&] { observe(target, false); });
       if (events_.checkpoint_due(target) || interrupted()) save(paths_.checkpoint());
     }
     if (interrupted()) {
@@ -388,7 +423,7 @@ void BlenderRun::write_summary(const analysis::IndexRates& rates) const {
     return json{{"k_per_revolution", f.k}, {"k_stderr", k_stderr}, {"m0", f.m0}, {"rms_residual", f.rms_residual},
                 {"points", f.points}, {"ok", f.ok}, {"message", f.message}};
   };
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
+  const double seconds = wall_seconds();
   const long steps = engine_.step_count() - steps_at_start_;
   json j;
   j["tumble_version"] = io::provenance().version;
@@ -417,9 +452,20 @@ void BlenderRun::write_summary(const analysis::IndexRates& rates) const {
   const analysis::DriveSummary drive = analysis::summarise_drive(drive_, progress_.rotation_start + b_.ramp_time);
   j["drive"] = {{"samples_at_full_speed", drive.count}, {"mean_torque_nm", drive.mean_torque_nm},
                 {"mean_power_w", drive.mean_power_w}, {"max_abs_torque_nm", drive.max_abs_torque_nm}};
-  j["this_invocation"] = {{"started", started_}, {"finished", utc_now()}, {"wall_time_s", seconds},
-                          {"steps", steps},
-                          {"particle_steps_per_s", seconds > 0 ? double(steps) * engine_.particle_count() / seconds : 0.0}};
+  j["this_invocation"] = {
+      {"started", started_},
+      {"finished", utc_now()},
+      {"wall_time_s", seconds},
+      {"steps", steps},
+      {"particle_steps_per_s", seconds > 0 ? double(steps) * engine_.particle_count() / seconds : 0.0},
+      {"phases_s",
+       {{"settling", seconds_.settling},
+        {"rotating_steps", seconds_.rotating_steps},
+        {"observing", seconds_.observing},
+        {"checkpoints", seconds_.checkpoints},
+        {"other", other_seconds(seconds)}}},
+      {"rotating_steps", rotating_steps_},
+      {"rotating_particle_steps_per_s", rotating_rate()}};
   io::write_file_atomically(paths_.summary(), j.dump(2) + "\n");
 }
 
@@ -482,6 +528,12 @@ int BlenderRun::finish() {
             << "  pictures:    " << paths_.pictures() << "/\n  snapshots:   " << snapshots_->xdmf_path()
             << " (open in ParaView)" << surface_sizes() << "\n  checkpoint:  " << paths_.checkpoint() << "\n  summary:     " << paths_.summary()
             << "\n";
+  const double wall = wall_seconds();
+  std::cout << "  wall time:   " << format_number("%.1f", wall) << " s: settling " << format_number("%.1f", seconds_.settling)
+            << ", rotating steps " << format_number("%.1f", seconds_.rotating_steps) << " ("
+            << format_number("%.3g", rotating_rate()) << " particle-steps/s), analysis and outputs "
+            << format_number("%.1f", seconds_.observing) << ", checkpoints " << format_number("%.1f", seconds_.checkpoints)
+            << ", other " << format_number("%.1f", other_seconds(wall)) << "\n";
   return 0;
 }
 

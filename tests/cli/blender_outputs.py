@@ -46,6 +46,7 @@ import glob
 import json
 import math
 import os
+import re
 import shutil
 import tomllib
 import xml.etree.ElementTree as ET
@@ -73,6 +74,8 @@ stdout, stderr = ctx.run_blender(run)
 # exact meshes, 20 and 248 triangles (docs/output-files.md).
 T.check("vessel.xdmf 20 triangles" in stdout and "baffle.xdmf 248 triangles" in stdout,
         "the run prints the turning surfaces' sizes")
+T.check(re.search(r"wall time: +[0-9.]+ s: settling [0-9.]+, rotating steps [0-9.]+ \([0-9.e+]+ particle-steps/s\)", stdout)
+        is not None, "the run prints where its wall time went")
 
 # ---------------------------------------------------------------- files
 for name in ("case.toml", "mixing.csv", "rates.csv", "settled.h5", "checkpoint.h5", "DONE",
@@ -356,6 +359,20 @@ last = rows[-1]
 T.check(abs(summary.get("final", {}).get("full", {}).get("lacey", -1) - float(last[header.index("lacey")])) < 1e-12,
         "summary.json: final full Lacey index = the last mixing.csv row")
 T.check(summary.get("this_invocation", {}).get("wall_time_s", 0) > 0, "summary.json: wall time")
+# Where the wall time went: every phase counted, none negative, together the
+# whole wall time (the last, "other", is the remainder, never below 0).
+inv = summary.get("this_invocation", {})
+phases = inv.get("phases_s", {})
+T.check(sorted(phases) == ["checkpoints", "observing", "other", "rotating_steps", "settling"],
+        f"summary.json: phases_s keys {sorted(phases)}")
+T.check(all(v >= 0 for v in phases.values()), f"summary.json: no phase negative {phases}")
+T.check(abs(sum(phases.values()) - inv.get("wall_time_s", 0)) < 1e-6 * max(1.0, inv.get("wall_time_s", 0)),
+        f"summary.json: the phases add up to the wall time ({sum(phases.values())} s against {inv.get('wall_time_s')})")
+T.check(phases.get("rotating_steps", 0) > 0 and phases.get("settling", 0) > 0, "summary.json: settling and turning timed")
+T.check(0 < inv.get("rotating_steps", 0) < inv.get("steps", 0), "summary.json: the rotating steps a part of the steps")
+T.check(abs(inv.get("rotating_particle_steps_per_s", 0) -
+            inv.get("rotating_steps", 0) * summary.get("particles", 0) / max(phases.get("rotating_steps", 1), 1e-30))
+        <= 1e-9 * inv.get("rotating_particle_steps_per_s", 1), "summary.json: the turning speed from its steps and time")
 with h5py.File(os.path.join(run, "checkpoint.h5"), "r") as f:
     T.check(T.attr_text(f.attrs.get("tumble_version", "")) == version, "checkpoint.h5: tumble_version attribute")
     T.check("run " in T.attr_text(f.attrs.get("command_line", "")), "checkpoint.h5: command_line attribute")
