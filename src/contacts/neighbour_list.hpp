@@ -213,10 +213,87 @@ class NeighbourList {
   void build(const ParticleState<Space>& p, const CellGrid<Space>& grid) {
     const int n = p.n;
     if (static_cast<int>(offsets.extent(0)) != n + 1) offsets = Ints("tumble::NeighbourList::offsets", n + 1);
-    const auto off = offsets;
     const CandidateScan<Space> visit{p.pos, skin, grid.shape, grid.cell_start, grid.cell_particles, grid.cell_of};
-    const bool only_higher = half;  // half list: partners above the row only
+    if (candidate_slots(n) > 0)
+      search_once(visit, n);
+    else
+      search_twice(visit, n);
+    grow(history, entries, "tumble::NeighbourList::history");
+    transfer_history(p);
+    index_partners(n);
+    mark_built(p);
+    size_touched(n);
+  }
 
+  // The most candidates a row keeps in the one-pass search (search_once);
+  // 0 gives the two-pass search everywhere (tests compare the two).
+  int candidate_slot_limit = 64;
+
+  // The candidates a row can keep in the history's buffer during a build
+  // (search_once), at most candidate_slot_limit; 0 when that buffer holds
+  // fewer than 4 a row (the first build, or a list that outgrew it: then
+  // the two-pass search). Between keep_for_transfer and transfer_history
+  // the buffer holds nothing anyone reads: the history was kept by ids.
+  int candidate_slots(int n) const {
+    if (n == 0) return 0;
+    const std::size_t ints = history.extent(0) * 3 * sizeof(StateReal) / sizeof(int);
+    const std::size_t per_row = ints / static_cast<std::size_t>(n);
+    const int slots = static_cast<int>(std::min<std::size_t>(per_row, static_cast<std::size_t>(candidate_slot_limit)));
+    return slots >= 4 ? slots : 0;
+  }
+
+  // Public only because CUDA lambdas may not live in private members: the
+  // candidate search in one pass. Each row's partners are found once and
+  // kept, up to `slots` of them, in the history's buffer (slot k of row i
+  // at k n + i: a warp's threads write neighbouring words), then copied to
+  // their place in the list once the offsets are known. A row with more
+  // candidates than slots (rare: the slots are several times the mean
+  // row) is searched again for its copy, in the same order. So the list is
+  // the two-pass search's, entry for entry; the candidate search, the
+  // dearer half of a build, runs once instead of twice (count and fill:
+  // 70 and 60 us of a 336 us build in the study case on an H200, 2026-12-25,
+  // benchmarks/RESULTS.md).
+  void search_once(const CandidateScan<Space>& visit, int n) {
+    const int slots = candidate_slots(n);
+    const Kokkos::View<int*, Space, Kokkos::MemoryUnmanaged> slot(reinterpret_cast<int*>(history.data()),
+                                                                  static_cast<std::size_t>(slots) * n);
+    const bool only_higher = half;  // half list: partners above the row only
+    const Ints counts = row_counts(n);
+    Kokkos::parallel_for(
+        "tumble::NeighbourList::search", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
+          int count = 0;
+          visit(i, [&](int j) {
+            if (only_higher && j <= i) return;
+            if (count < slots) slot(count * n + i) = j;
+            ++count;
+          });
+          counts(i) = count;
+        });
+    const auto off = offsets;
+    entries = prefix_sum(counts, off, n);
+    // The partners' buffer is not the slots' (the history's), so it may be
+    // replaced; the history's is grown only after the copy.
+    grow(partners, entries, "tumble::NeighbourList::partners");
+    const auto part = partners;
+    Kokkos::parallel_for(
+        "tumble::NeighbourList::place", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
+          const int first = off(i), count = off(i + 1) - first;
+          if (count <= slots) {
+            for (int k = 0; k < count; ++k) part(first + k) = slot(k * n + i);
+            return;
+          }
+          int e = first;
+          visit(i, [&](int j) {
+            if (!only_higher || j > i) part(e++) = j;
+          });
+        });
+  }
+
+  // Public only because CUDA lambdas may not live in private members: the
+  // candidate search in two passes, count and fill (where the history's
+  // buffer cannot hold the candidates: the first build).
+  void search_twice(const CandidateScan<Space>& visit, int n) {
+    const bool only_higher = half;
     const Ints counts = row_counts(n);
     Kokkos::parallel_for(
         "tumble::NeighbourList::count", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
@@ -224,9 +301,9 @@ class NeighbourList {
           visit(i, [&](int j) { count += (!only_higher || j > i) ? 1 : 0; });
           counts(i) = count;
         });
+    const auto off = offsets;
     entries = prefix_sum(counts, off, n);
     grow(partners, entries, "tumble::NeighbourList::partners");
-    grow(history, entries, "tumble::NeighbourList::history");
     const auto part = partners;
     Kokkos::parallel_for(
         "tumble::NeighbourList::fill", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
@@ -235,10 +312,6 @@ class NeighbourList {
             if (!only_higher || j > i) part(e++) = j;
           });
         });
-    transfer_history(p);
-    index_partners(n);
-    mark_built(p);
-    size_touched(n);
   }
 
   // The touch bits sized for n rows and not known (the history was just

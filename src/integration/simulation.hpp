@@ -66,6 +66,10 @@ class Simulation {
     touch_bits_ = on;
     list_.touched_known = false;
   }
+  // The most candidates a row keeps in the list build's one-pass search
+  // (contacts/neighbour_list.hpp, search_once; 64 by default); 0 gives the
+  // two-pass search. Either way gives bitwise the same list (tests).
+  void set_candidate_slot_limit(int limit) { list_.candidate_slot_limit = limit; }
   // The list's entries whose touch bit says they hold no history (0 while
   // the bits are not known), and of those the ones that do hold one (a
   // broken promise: 0 unless the bits are wrong). Both read the device.

@@ -246,3 +246,51 @@ TEMPLATE_LIST_TEST_CASE("re-ordering puts the particles in the Morton order of t
   // or the check could not tell Morton from the identity.
   CHECK(moved_total > 100);
 }
+
+TEMPLATE_LIST_TEST_CASE("the one-pass candidate search builds the two-pass search's list, entry for entry",
+                        "[physics]", tumble::EnabledBackends) {
+  // The same poured bed three times: the two-pass search (slot limit 0),
+  // the one-pass search with 4 slots a row (rows of more candidates, most
+  // of them once the bed packs, take the search-again path) and with the
+  // default 64. The list's order decides the order of the force sums, so
+  // the runs must agree to the bit, list and state, through the run's own
+  // rebuilds and re-orderings, in both layouts.
+  for (const PairList layout : {PairList::full, PairList::half}) {
+    Model model = bed_model(Accumulation::deterministic, 0.0);
+    model.pair_list = layout;
+    Simulation<TestType> two_pass(model), four_slots(model), default_slots(model);
+    two_pass.set_candidate_slot_limit(0);
+    four_slots.set_candidate_slot_limit(4);
+    INFO((layout == PairList::full ? "full" : "half") << " list");
+    int most_in_a_row = 0;
+    for (int round = 0; round < 5; ++round) {
+      for (auto* sim : {&two_pass, &four_slots, &default_slots}) sim->run_steps(300);
+      four_slots.rebuild_now(round % 2 == 0);
+      two_pass.rebuild_now(round % 2 == 0);
+      default_slots.rebuild_now(round % 2 == 0);
+      INFO("round " << round << ", builds " << two_pass.counters().list_builds);
+      const auto expected = two_pass.neighbour_pairs();
+      REQUIRE(four_slots.neighbour_pairs() == expected);
+      REQUIRE(default_slots.neighbour_pairs() == expected);
+      const HostParticles a = two_pass.download(), b = four_slots.download(), c = default_slots.download();
+      REQUIRE(b.x == a.x);
+      REQUIRE(b.v == a.v);
+      REQUIRE(b.w == a.w);
+      REQUIRE(c.x == a.x);
+      REQUIRE(c.v == a.v);
+      REQUIRE(c.w == a.w);
+      // The longest row, from the pairs as listed (both ways round in a
+      // half list: count the stored way only, the first of each two).
+      std::vector<int> row(a.n, 0);
+      std::vector<int> index_of(a.n);
+      for (int i = 0; i < a.n; ++i) index_of[a.id[i]] = i;
+      const std::size_t stride = two_pass.half_list() ? 2 : 1;
+      for (std::size_t k = 0; k < expected.size(); k += stride) ++row[index_of[expected[k][0]]];
+      most_in_a_row = std::max(most_in_a_row, *std::max_element(row.begin(), row.end()));
+    }
+    // Rows past the 4 slots must have been built, or the search-again path
+    // went untested.
+    CHECK(most_in_a_row > 4);
+    CHECK(two_pass.counters().list_builds >= 10);
+  }
+}
