@@ -4,9 +4,12 @@
 // between particle-particle and wall contacts. Prints figures; asserts nothing.
 //
 //   bench_bed [--particles N] [--steps S] [--settle S] [--backend NAME] [--touch-bits 0|1]
+//             [--candidate-slots N]
 //
 // --touch-bits 0 turns the list's touch bits off (Simulation::set_touch_bits;
-// the same run, for comparing speeds).
+// the same run, for comparing speeds). --candidate-slots N keeps at most N
+// candidates a row in the list build's one-pass search, 0 the two-pass
+// search (Simulation::set_candidate_slot_limit; the same run too).
 #include <Kokkos_Core.hpp>
 #include <cmath>
 #include <cstdio>
@@ -29,6 +32,7 @@ struct Options {
   long settle = 4000;
   std::string backend = default_backend();
   bool touch_bits = true;
+  int candidate_slots = -1;  // -1: the engine's default
 };
 
 Model box_bed(int count, Accumulation mode) {
@@ -84,6 +88,7 @@ struct Bench {
     for (auto mode : {Accumulation::deterministic, Accumulation::atomic}) {
       Simulation<Space> sim(box_bed(o.particles, mode));
       sim.set_touch_bits(o.touch_bits);
+      if (o.candidate_slots >= 0) sim.set_candidate_slot_limit(o.candidate_slots);
       sim.run_steps(o.settle);
       Kokkos::fence();
       const long builds0 = sim.counters().list_builds;
@@ -123,6 +128,15 @@ int main(int argc, char** argv) {
         return 2;
       }
       o.touch_bits = argv[i + 1][0] == '1';
+    }
+    else if (key == "--candidate-slots") {
+      char* end = nullptr;
+      const long slots = std::strtol(argv[i + 1], &end, 10);
+      if (end == argv[i + 1] || *end != '\0' || slots < 0 || slots > 1024) {
+        std::fprintf(stderr, "bench_bed: --candidate-slots %s: expected a whole number from 0 to 1024\n", argv[i + 1]);
+        return 2;
+      }
+      o.candidate_slots = static_cast<int>(slots);
     }
     else if (key.rfind("--kokkos", 0) == 0) --i;
     else {

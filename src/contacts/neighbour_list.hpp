@@ -245,7 +245,9 @@ class NeighbourList {
   // Public only because CUDA lambdas may not live in private members: the
   // candidate search in one pass. Each row's partners are found once and
   // kept, up to `slots` of them, in the history's buffer (slot k of row i
-  // at k n + i: a warp's threads write neighbouring words), then copied to
+  // at k n + i on a GPU, where a warp's threads then write neighbouring
+  // words; at i slots + k on the CPU, where a thread then writes its own
+  // row's cache lines), then copied to
   // their place in the list once the offsets are known. A row with more
   // candidates than slots (rare: the slots are several times the mean
   // row) is searched again for its copy, in the same order. So the list is
@@ -259,12 +261,13 @@ class NeighbourList {
                                                                   static_cast<std::size_t>(slots) * n);
     const bool only_higher = half;  // half list: partners above the row only
     const Ints counts = row_counts(n);
+    constexpr bool by_row = runs_on_host<Space>;
     Kokkos::parallel_for(
         "tumble::NeighbourList::search", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
           int count = 0;
           visit(i, [&](int j) {
             if (only_higher && j <= i) return;
-            if (count < slots) slot(count * n + i) = j;
+            if (count < slots) slot(by_row ? i * slots + count : count * n + i) = j;
             ++count;
           });
           counts(i) = count;
@@ -279,7 +282,7 @@ class NeighbourList {
         "tumble::NeighbourList::place", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
           const int first = off(i), count = off(i + 1) - first;
           if (count <= slots) {
-            for (int k = 0; k < count; ++k) part(first + k) = slot(k * n + i);
+            for (int k = 0; k < count; ++k) part(first + k) = slot(by_row ? i * slots + k : k * n + i);
             return;
           }
           int e = first;
