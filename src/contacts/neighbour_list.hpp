@@ -79,6 +79,17 @@ struct CandidateScan {
   }
 };
 
+// Writes row i's candidates (those above i only, for a half list) from
+// part(first) on, in the scan's order.
+template <class Space, class Partners>
+KOKKOS_INLINE_FUNCTION void write_row(const CandidateScan<Space>& visit, int i, int first, bool only_higher,
+                                      const Partners& part) {
+  int e = first;
+  visit(i, [&](int j) {
+    if (!only_higher || j > i) part(e++) = j;
+  });
+}
+
 // Whether entry e of a history table holds a history (any component not
 // zero): the entries the rebuild keeps.
 template <class History>
@@ -272,11 +283,10 @@ class NeighbourList {
           });
           counts(i) = count;
         });
-    const auto off = offsets;
-    entries = prefix_sum(counts, off, n);
     // The partners' buffer is not the slots' (the history's), so it may be
     // replaced; the history's is grown only after the copy.
-    grow(partners, entries, "tumble::NeighbourList::partners");
+    size_rows(counts, n);
+    const auto off = offsets;
     const auto part = partners;
     Kokkos::parallel_for(
         "tumble::NeighbourList::place", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
@@ -285,10 +295,7 @@ class NeighbourList {
             for (int k = 0; k < count; ++k) part(first + k) = slot(by_row ? i * slots + k : k * n + i);
             return;
           }
-          int e = first;
-          visit(i, [&](int j) {
-            if (!only_higher || j > i) part(e++) = j;
-          });
+          write_row(visit, i, first, only_higher, part);
         });
   }
 
@@ -304,17 +311,12 @@ class NeighbourList {
           visit(i, [&](int j) { count += (!only_higher || j > i) ? 1 : 0; });
           counts(i) = count;
         });
+    size_rows(counts, n);
     const auto off = offsets;
-    entries = prefix_sum(counts, off, n);
-    grow(partners, entries, "tumble::NeighbourList::partners");
     const auto part = partners;
     Kokkos::parallel_for(
-        "tumble::NeighbourList::fill", Kokkos::RangePolicy<Space>(0, n), KOKKOS_LAMBDA(int i) {
-          int e = off(i);
-          visit(i, [&](int j) {
-            if (!only_higher || j > i) part(e++) = j;
-          });
-        });
+        "tumble::NeighbourList::fill", Kokkos::RangePolicy<Space>(0, n),
+        KOKKOS_LAMBDA(int i) { write_row(visit, i, off(i), only_higher, part); });
   }
 
   // The touch bits sized for n rows and not known (the history was just
@@ -491,6 +493,13 @@ class NeighbourList {
 
  private:
   Ints counts_;  // per-row counts, kept between builds
+
+  // The offsets from the rows' counts, and the partners' buffer grown to
+  // hold them (its contents not kept).
+  void size_rows(const Ints& counts, int n) {
+    entries = prefix_sum(counts, offsets, n);
+    grow(partners, entries, "tumble::NeighbourList::partners");
+  }
 
   // counts_ sized for n rows (contents not kept).
   Ints row_counts(int n) {

@@ -25,6 +25,7 @@
 
 #include "integration/simulation.hpp"
 #include "support/bed.hpp"
+#include "support/same_particles.hpp"
 #include "tumble/backend_list.hpp"
 
 using namespace tumble;
@@ -272,13 +273,9 @@ TEMPLATE_LIST_TEST_CASE("the one-pass candidate search builds the two-pass searc
       const auto expected = two_pass.neighbour_pairs();
       REQUIRE(four_slots.neighbour_pairs() == expected);
       REQUIRE(default_slots.neighbour_pairs() == expected);
-      const HostParticles a = two_pass.download(), b = four_slots.download(), c = default_slots.download();
-      REQUIRE(b.x == a.x);
-      REQUIRE(b.v == a.v);
-      REQUIRE(b.w == a.w);
-      REQUIRE(c.x == a.x);
-      REQUIRE(c.v == a.v);
-      REQUIRE(c.w == a.w);
+      test::require_same_particles(two_pass, four_slots);
+      test::require_same_particles(two_pass, default_slots);
+      const HostParticles a = two_pass.download();
       // The longest row, from the pairs as listed (both ways round in a
       // half list: count the stored way only, the first of each two).
       std::vector<int> row(a.n, 0);
