@@ -23,6 +23,7 @@
 #include <Kokkos_Core.hpp>
 #include <algorithm>
 #include <array>
+#include <climits>
 #include <cmath>
 #include <cstdint>
 #include <stdexcept>
@@ -249,7 +250,11 @@ class NeighbourList {
     if (n == 0) return 0;
     const std::size_t ints = history.extent(0) * 3 * sizeof(StateReal) / sizeof(int);
     const std::size_t per_row = ints / static_cast<std::size_t>(n);
-    const int slots = static_cast<int>(std::min<std::size_t>(per_row, static_cast<std::size_t>(candidate_slot_limit)));
+    // Slot indices are ints: slots n stays below INT_MAX (past 3.3e7
+    // particles 64 slots would not).
+    const std::size_t most = std::min<std::size_t>(static_cast<std::size_t>(candidate_slot_limit),
+                                                   static_cast<std::size_t>(INT_MAX) / static_cast<std::size_t>(n));
+    const int slots = static_cast<int>(std::min(per_row, most));
     return slots >= 4 ? slots : 0;
   }
 
