@@ -248,7 +248,7 @@ TEMPLATE_LIST_TEST_CASE("re-ordering puts the particles in the Morton order of t
   CHECK(moved_total > 100);
 }
 
-TEMPLATE_LIST_TEST_CASE("the one-pass candidate search builds the two-pass search's list, entry for entry",
+TEMPLATE_LIST_TEST_CASE("the one-pass candidate search builds the two-pass search's list entry for entry",
                         "[physics]", tumble::EnabledBackends) {
   // The same poured bed three times: the two-pass search (slot limit 0),
   // the one-pass search with 4 slots a row (rows of more candidates, most
