@@ -226,8 +226,8 @@ class NeighbourList {
     const int n = p.n;
     if (static_cast<int>(offsets.extent(0)) != n + 1) offsets = Ints("tumble::NeighbourList::offsets", n + 1);
     const CandidateScan<Space> visit{p.pos, skin, grid.shape, grid.cell_start, grid.cell_particles, grid.cell_of};
-    if (candidate_slots(n) > 0)
-      search_once(visit, n);
+    if (const int slots = candidate_slots(n); slots > 0)
+      search_once(visit, n, slots);
     else
       search_twice(visit, n);
     grow(history, entries, "tumble::NeighbourList::history");
@@ -271,8 +271,7 @@ class NeighbourList {
   // dearer half of a build, runs once instead of twice (count and fill:
   // 70 and 60 us of a 336 us build in the study case on an H200, 2026-12-25,
   // benchmarks/RESULTS.md).
-  void search_once(const CandidateScan<Space>& visit, int n) {
-    const int slots = candidate_slots(n);
+  void search_once(const CandidateScan<Space>& visit, int n, int slots) {
     const Kokkos::View<int*, Space, Kokkos::MemoryUnmanaged> slot(reinterpret_cast<int*>(history.data()),
                                                                   static_cast<std::size_t>(slots) * n);
     const bool only_higher = half;  // half list: partners above the row only

@@ -88,7 +88,8 @@ def write_mixing(path, samples, column="axial_lacey"):
 def main():
     ctx = Context()
     runs = kept_runs()
-    # 25 kept: the 20 coarse runs, 3 at 6 mm, 2 at 4 mm (docs/study/README.md)
+    # 27 kept: the 20 coarse runs, 3 at 6 mm, 2 at 4 mm over 3 revolutions
+    # and 2 over 10 (docs/study/README.md)
     check(len(runs) >= 20, f"{len(runs)} kept runs found under docs/study/data")
 
     # 1. the whole run: the same fit as tumble's
@@ -117,7 +118,8 @@ def main():
                   f"{label} {index}: {mine['samples']} samples against tumble's {tumble['points']}", quiet=True)
             if MEASURED_BY[loading] == index:
                 by_folder[folder] = float(mine["d_per_rev"])
-        # all 25 but where tumble's k sits at its bound 0 (the 4 mm no-baffle radial index)
+        # all 27 but where tumble's k sits at its bound 0 (the 3-revolution
+        # 4 mm no-baffle run's radial index)
         check(checked >= 20, f"--index {index}: {checked} runs compared with tumble's rates.csv")
     compared = 0
     for folder, d in by_folder.items():
